@@ -1,0 +1,55 @@
+"""symeom: symbolic linearized equations of motion of multibody systems.
+
+The EoM method (B. Minaker; thesis of M. Sun, 2019) in SymPy: describe a
+system as items whose coefficients may be symbols, derive ``M, C, K, F, G``
+and the state space in closed form, compile them to fast NumPy functions and
+analyse them with python-control.
+
+Data flows one way: model (:class:`System` of items) -> :func:`derive` ->
+:class:`Equations` -> :meth:`Equations.compile` -> analysis -> report.
+"""
+
+from .derivation import derive
+from .equations import Equations
+from .errors import (
+    ContradictoryConstraintError,
+    DuplicateNameError,
+    GeometryError,
+    InertiaError,
+    ModelError,
+    NoDynamicsError,
+    NonFiniteError,
+    ParameterError,
+    RedundantConstraintError,
+    SingularMassError,
+    StaticEquilibriumError,
+    UnderconstrainedError,
+    UnknownBodyError,
+)
+from .items import (
+    Actuator,
+    Beam,
+    Body,
+    FlexPoint,
+    Link,
+    Load,
+    NhPoint,
+    RigidPoint,
+    Sensor,
+    Spring,
+    weight,
+)
+from .items.wing import Wing, thesis_a2_derivatives
+from .parameters import Parameter, ParameterSet
+from .system import System
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Actuator", "Beam", "Body", "ContradictoryConstraintError", "DuplicateNameError",
+    "Equations", "FlexPoint", "GeometryError", "InertiaError", "Link", "Load", "ModelError",
+    "NhPoint", "NoDynamicsError", "NonFiniteError", "Parameter", "ParameterError",
+    "ParameterSet", "RedundantConstraintError", "RigidPoint", "Sensor", "SingularMassError",
+    "Spring", "StaticEquilibriumError", "System", "UnderconstrainedError", "UnknownBodyError",
+    "Wing", "derive", "thesis_a2_derivatives", "weight",
+]

@@ -1,0 +1,274 @@
+"""The derived linear equations of motion: a symbolic result object.
+
+The equations are held in the structured form that every later step uses::
+
+    q' = R q + S v                       (kinematics; R = 0, S = I if holonomic)
+    M v' + C v + K q = F u + G u'        (dynamics)
+    y  = Cq q + Cv v + Ca v' + D u       (outputs)
+
+``q`` are the independent position coordinates (``coordinates``), ``v`` the
+independent speeds (``speeds``; ``v = q'`` for a holonomic system), ``u`` the
+actuator inputs and ``y`` the sensor outputs.  For a holonomic system this is
+the familiar ``M q'' + C q' + K q = F u + G u'``.  Acceleration outputs (``Ca``)
+use ``v' = M^-1 (F u - C v - K q)``: like EoM they omit the impulsive ``G u'``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from .linalg import solve_exact
+from .parameters import Parameter
+
+
+@dataclass
+class Equations:
+    """Linearized equations of motion of a :class:`~symeom.system.System`.
+
+    Attributes
+    ----------
+    name : str
+        System name.
+    convention : {"consistent", "eom"}
+        Velocity convention used across items (see :func:`symeom.derive`).
+    coordinates : list of str
+        Names of the independent coordinates ``q`` (e.g. ``chassis_z`` [m],
+        ``chassis_pitch`` [rad]).
+    speeds : list of str
+        Names of the independent speeds ``v``.
+    inputs, outputs : list of str
+        Actuator and sensor names, in definition order.
+    input_units, output_units : list of str
+        Units of each input and output.
+    M, C, K, F, G : sympy.Matrix
+        Dynamic matrices (shapes nv x nv, nv x nv, nv x nq, nv x nu, nv x nu).
+    R, S : sympy.Matrix
+        Kinematic matrices (nq x nq, nq x nv).
+    Cq, Cv, Ca, D : sympy.Matrix
+        Output matrices (ny x nq, ny x nv, ny x nv, ny x nu).
+    parameters : list of Parameter
+        The free symbols with their default values and units.
+    """
+
+    name: str
+    convention: str
+    coordinates: list[str]
+    speeds: list[str]
+    inputs: list[str]
+    outputs: list[str]
+    M: sp.Matrix
+    C: sp.Matrix
+    K: sp.Matrix
+    F: sp.Matrix
+    G: sp.Matrix
+    R: sp.Matrix
+    S: sp.Matrix
+    Cq: sp.Matrix
+    Cv: sp.Matrix
+    Ca: sp.Matrix
+    D: sp.Matrix
+    parameters: list[Parameter] = field(default_factory=list)
+    input_units: list[str] = field(default_factory=list)
+    output_units: list[str] = field(default_factory=list)
+    derivation_seconds: float = float("nan")
+    coordinate_units: list[str] = field(default_factory=list)
+    system: object = field(default=None, repr=False, compare=False)
+
+    # ------------------------------------------------------------------ shape
+    @property
+    def is_holonomic(self) -> bool:
+        """True when every speed is the rate of one coordinate (``v = q'``)."""
+        return len(self.speeds) == len(self.coordinates) and self.R.is_zero_matrix and (
+            self.S == sp.eye(len(self.coordinates))
+        )
+
+    @property
+    def states(self) -> list[str]:
+        """State names of :meth:`state_space`: coordinates, then speeds."""
+        return list(self.coordinates) + list(self.speeds)
+
+    @property
+    def free_symbols(self) -> set[sp.Symbol]:
+        """All symbols that appear in the matrices."""
+        syms: set[sp.Symbol] = set()
+        for m in self.matrices().values():
+            syms |= m.free_symbols
+        return syms
+
+    @property
+    def symbols(self) -> list[sp.Symbol]:
+        """Free symbols in a stable order: declared parameters first, then the rest by name."""
+        free = self.free_symbols
+        ordered = [p.symbol for p in self.parameters if p.symbol in free]
+        rest = sorted(free - set(ordered), key=lambda s: s.name)
+        return ordered + rest
+
+    def matrices(self) -> dict[str, sp.Matrix]:
+        """All matrices by name: M, C, K, F, G, R, S, Cq, Cv, Ca, D."""
+        return {
+            n: getattr(self, n) for n in ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
+        }
+
+    # --------------------------------------------------------------- forms
+    def descriptor(self):
+        """Descriptor form ``E x' = A x + B u``, ``y = C x + D u``.
+
+        States are ``[q, v]`` and ``E = diag(I, M)``.  When ``G != 0`` the
+        input-rate term is absorbed exactly by a third block of states
+        ``z = M v - G u`` with an algebraic row ``0 = -M v + z + G u``, so that
+        no symbolic inverse of ``M`` is needed.
+
+        Returns
+        -------
+        E, A, B, C, D : sympy.Matrix
+        states : list of str
+        """
+        nq, nv, nu = len(self.coordinates), len(self.speeds), len(self.inputs)
+        ny = len(self.outputs)
+        Z = sp.zeros
+        # Ca v' is an output of accelerations: write it through the dynamics, with E.
+        if self.G.is_zero_matrix:
+            E = sp.diag(sp.eye(nq), self.M)
+            A = sp.Matrix(sp.BlockMatrix([[self.R, self.S], [-self.K, -self.C]]))
+            B = sp.Matrix(sp.BlockMatrix([[Z(nq, nu)], [self.F]])) if nu else Z(nq + nv, 0)
+            states = self.states
+        else:
+            E = sp.diag(sp.eye(nq), Z(nv, nv), sp.eye(nv))
+            A = sp.Matrix(
+                sp.BlockMatrix(
+                    [
+                        [self.R, self.S, Z(nq, nv)],
+                        [Z(nv, nq), -self.M, sp.eye(nv)],
+                        [-self.K, -self.C, Z(nv, nv)],
+                    ]
+                )
+            )
+            B = sp.Matrix(sp.BlockMatrix([[Z(nq, nu)], [self.G], [self.F]]))
+            states = self.states + [f"{s}_momentum" for s in self.speeds]
+        if self.Ca.is_zero_matrix:
+            Cx = sp.Matrix(sp.BlockMatrix([[self.Cq, self.Cv]])) if ny else Z(0, nq + nv)
+            D = self.D
+        else:
+            Minv_ca = self._solve_m_transpose(self.Ca)  # Ca M^-1
+            Cx = sp.Matrix(
+                sp.BlockMatrix([[self.Cq - Minv_ca * self.K, self.Cv - Minv_ca * self.C]])
+            )
+            D = self.D + Minv_ca * self.F
+        if len(states) > nq + nv:
+            Cx = Cx.row_join(Z(ny, nv))
+        return E, A, B, Cx, D, states
+
+    def _solve_m_transpose(self, X: sp.Matrix) -> sp.Matrix:
+        """``X M^-1`` by an exact solve (no explicit inverse)."""
+        return solve_exact(self.M.T, X.T).T
+
+    def state_space(self):
+        """Explicit state space ``x' = A x + B u``, ``y = C x + D u``.
+
+        States are ``x = [q, v - M^-1 G u]`` (the second block equals ``v``
+        whenever ``G = 0``).  ``M`` is solved exactly, never inverted
+        element-wise; keep this for small systems, and use :meth:`compile`
+        for numbers.
+
+        Returns
+        -------
+        A, B, C, D : sympy.Matrix
+        """
+        nq, nv = len(self.coordinates), len(self.speeds)
+        rhs = sp.Matrix.hstack(self.K, self.C, self.F, self.G)
+        sol = solve_exact(self.M, rhs)
+        MK = sol[:, :nq]
+        MC = sol[:, nq : nq + nv]
+        MF = sol[:, nq + nv : nq + nv + len(self.inputs)]
+        MG = sol[:, nq + nv + len(self.inputs) :]
+        A = sp.Matrix(sp.BlockMatrix([[self.R, self.S], [-MK, -MC]]))
+        B = sp.Matrix.vstack(self.S * MG, MF - MC * MG)
+        # y = Cq q + Cv v + Ca v' + D u, with v = x2 + MG u and v' = -MK q - MC v + MF u
+        Cx = sp.Matrix.hstack(self.Cq - self.Ca * MK, self.Cv - self.Ca * MC)
+        D = self.D + (self.Cv - self.Ca * MC) * MG + self.Ca * MF
+        simp = _simplify_matrix
+        return simp(A), simp(B), simp(Cx), simp(D)
+
+    # ---------------------------------------------------------- evaluation
+    def subs(self, values: dict) -> Equations:
+        """A copy with symbols replaced (keys: symbols or names)."""
+        rep = {}
+        for k, v in values.items():
+            key = k if isinstance(k, sp.Symbol) else sp.Symbol(str(k), real=True)
+            rep[key] = v
+        new = {n: m.xreplace(rep) for n, m in self.matrices().items()}
+        kept = [p for p in self.parameters if p.symbol not in rep]
+        return Equations(
+            **{**self.__dict__, **new, "parameters": kept},
+        )
+
+    def defaults(self) -> dict[sp.Symbol, float]:
+        """Default numbers of the free symbols (from the model's parameters)."""
+        return {p.symbol: p.default for p in self.parameters}
+
+    def compile(self, backend: str = "numpy"):
+        """Compile into a fast numeric model; see :mod:`symeom.compiled`."""
+        from .compiled import compile_equations
+
+        return compile_equations(self, backend=backend)
+
+    # ---------------------------------------------------------- printing
+    def latex(self, which: tuple[str, ...] = ("M", "C", "K", "F", "G")) -> str:
+        """LaTeX of the equations: coordinate vector and the chosen matrices."""
+        parts = []
+        qs = sp.Matrix([sp.Symbol(_latex_name(c)) for c in self.coordinates])
+        parts.append(r"\mathbf{q} = " + sp.latex(qs))
+        if not self.is_holonomic:
+            vs = sp.Matrix([sp.Symbol(_latex_name(c)) for c in self.speeds])
+            parts.append(r"\mathbf{v} = " + sp.latex(vs))
+        for n in which:
+            m = getattr(self, n)
+            if m.shape[0] and m.shape[1]:
+                parts.append(rf"\mathbf{{{n}}} = " + sp.latex(m))
+        return r",\quad ".join(parts)
+
+    def _repr_latex_(self) -> str:
+        if self.is_holonomic:
+            head = r"\mathbf{M}\ddot{\mathbf{q}} + \mathbf{C}\dot{\mathbf{q}} + \mathbf{K}\mathbf{q}"
+            head += r" = \mathbf{F}\mathbf{u} + \mathbf{G}\dot{\mathbf{u}}"
+        else:
+            head = r"\dot{\mathbf{q}} = \mathbf{R}\mathbf{q} + \mathbf{S}\mathbf{v},\ "
+            head += r"\mathbf{M}\dot{\mathbf{v}} + \mathbf{C}\mathbf{v} + \mathbf{K}\mathbf{q}"
+            head += r" = \mathbf{F}\mathbf{u} + \mathbf{G}\dot{\mathbf{u}}"
+        which = ("M", "C", "K", "F", "G") if self.is_holonomic else (
+            "R", "S", "M", "C", "K", "F", "G")
+        return "$$" + head + r"\\" + self.latex(which) + "$$"
+
+    def to_markdown(self) -> str:
+        """Markdown text with the equations as LaTeX blocks."""
+        lines = [f"## {self.name} ({self.convention} convention)", ""]
+        lines.append("Coordinates: " + ", ".join(f"`{c}`" for c in self.coordinates))
+        if not self.is_holonomic:
+            lines.append("Speeds: " + ", ".join(f"`{c}`" for c in self.speeds))
+        lines.append("Inputs: " + ", ".join(f"`{c}`" for c in self.inputs))
+        lines.append("Outputs: " + ", ".join(f"`{c}`" for c in self.outputs))
+        lines.append("")
+        for n, m in self.matrices().items():
+            if m.shape[0] and m.shape[1] and not (n in ("R",) and m.is_zero_matrix):
+                if self.is_holonomic and n in ("R", "S"):
+                    continue
+                lines += ["$$", rf"\mathbf{{{n}}} = " + sp.latex(m), "$$", ""]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return (
+            f"Equations({self.name!r}, convention={self.convention!r}, "
+            f"coordinates={self.coordinates}, inputs={self.inputs}, outputs={self.outputs})"
+        )
+
+
+def _latex_name(name: str) -> str:
+    base, _, rest = name.partition("_")
+    sep = r"\,"
+    return base + "_{" + rest.replace("_", sep) + "}" if rest else base
+
+
+def _simplify_matrix(m: sp.Matrix) -> sp.Matrix:
+    return m.applyfunc(lambda e: sp.factor_terms(sp.cancel(e)) if e.free_symbols else e)

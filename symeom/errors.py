@@ -1,0 +1,75 @@
+"""Exceptions raised by symeom.
+
+Every problem with a model is a :class:`ModelError` (a ``ValueError``) whose
+message names the item and says what is wrong.  The subclasses let a caller
+(or a test) tell the problems apart.
+"""
+
+from __future__ import annotations
+
+
+class ModelError(ValueError):
+    """A problem with the model description.
+
+    Parameters
+    ----------
+    item : str or None
+        Name of the item the problem belongs to (``None`` for system-wide
+        problems).
+    problem : str
+        What is wrong, in words.
+    """
+
+    def __init__(self, item: str | None, problem: str):
+        self.item = item
+        self.problem = problem
+        where = f"item '{item}': " if item is not None else ""
+        super().__init__(f"{where}{problem}")
+
+
+class UnknownBodyError(ModelError):
+    """An item refers to a body that is not in the system."""
+
+
+class DuplicateNameError(ModelError):
+    """Two items of the system share a name."""
+
+
+class GeometryError(ModelError):
+    """Degenerate geometry: zero-length link or spring, zero or non-unit axis."""
+
+
+class InertiaError(ModelError):
+    """Negative mass, or an inertia matrix that is not positive (semi-)definite."""
+
+
+class RedundantConstraintError(ModelError):
+    """Constraints that repeat each other (rank-deficient constraint Jacobian)."""
+
+
+class ContradictoryConstraintError(ModelError):
+    """Constraints or chosen coordinates that cannot hold together."""
+
+
+class UnderconstrainedError(ModelError):
+    """A massless body whose motion the constraints do not determine."""
+
+
+class NoDynamicsError(ModelError):
+    """The system has no degree of freedom (or no mass at all)."""
+
+
+class SingularMassError(ModelError):
+    """The reduced mass matrix is singular."""
+
+
+class StaticEquilibriumError(ModelError):
+    """The static (preload) problem has no solution."""
+
+
+class ParameterError(ModelError, TypeError):
+    """An unknown parameter name, or a parameter without a value."""
+
+
+class NonFiniteError(ModelError, ArithmeticError):
+    """A numeric evaluation gave NaN or infinity."""

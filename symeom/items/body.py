@@ -1,0 +1,65 @@
+"""Rigid body item."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._base import scalar, vector3
+
+
+@dataclass(frozen=True, init=False)
+class Body:
+    """A rigid body.
+
+    Parameters
+    ----------
+    name : str
+        Unique name; its coordinates are named ``<name>_x`` ... ``<name>_yaw``
+        (spaces become underscores).
+    mass : number or expr, default 0
+        Mass [kg].  Zero is allowed where the constraints determine the motion.
+    inertia : 3 numbers, default (0, 0, 0)
+        Moments of inertia (Ixx, Iyy, Izz) about the centre of mass, global axes [kg m^2].
+    products : 3 numbers, default (0, 0, 0)
+        Products of inertia (Ixy, Iyz, Izx), positive-integral convention
+        (the inertia matrix has -Ixy off the diagonal) [kg m^2].
+    location : 3 numbers
+        Centre of mass in the reference configuration [m] (x forward, y left, z up).
+    velocity : 3 numbers, default (0, 0, 0)
+        Nominal velocity [m/s]; gives the centripetal terms and, through the
+        kinematics, the speed dependence of items attached to the body.
+    angular_velocity : 3 numbers, default (0, 0, 0)
+        Nominal angular velocity [rad/s] (gyroscopic terms); must lie along a
+        principal axis of symmetry.
+    """
+
+    name: str
+    mass: sp.Expr
+    inertia: sp.Matrix
+    products: sp.Matrix
+    location: sp.Matrix
+    velocity: sp.Matrix
+    angular_velocity: sp.Matrix
+
+    def __init__(self, name, mass=0, inertia=(0, 0, 0), products=(0, 0, 0),
+                 location=(0, 0, 0), velocity=(0, 0, 0), angular_velocity=(0, 0, 0)):
+        set_ = object.__setattr__
+        set_(self, "name", str(name))
+        set_(self, "mass", scalar(mass))
+        set_(self, "inertia", vector3(inertia, name, "inertia"))
+        set_(self, "products", vector3(products, name, "products"))
+        set_(self, "location", vector3(location, name, "location"))
+        set_(self, "velocity", vector3(velocity, name, "velocity"))
+        set_(self, "angular_velocity", vector3(angular_velocity, name, "angular_velocity"))
+
+    @property
+    def inertia_matrix(self) -> sp.Matrix:
+        """3x3 inertia matrix about the centre of mass [kg m^2]."""
+        ixx, iyy, izz = self.inertia
+        ixy, iyz, izx = self.products
+        return sp.Matrix([[ixx, -ixy, -izx], [-ixy, iyy, -iyz], [-izx, -iyz, izz]])
+
+    def __hash__(self):
+        return hash(("Body", self.name))

@@ -1,0 +1,72 @@
+"""Constant external load item, and the weight helper."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._base import body_name, scalar, vector3
+
+
+@dataclass(frozen=True, init=False)
+class Load:
+    """A constant force and moment on a body.
+
+    Parameters
+    ----------
+    name : str
+    body : str or Body
+        The loaded body.
+    location : 3 numbers
+        Point of application [m].
+    force : 3 numbers, default (0, 0, 0)
+        Force [N], global axes.
+    moment : 3 numbers, default (0, 0, 0)
+        Moment [N m], global axes.
+    frame : str, default "ground"
+        Body whose axes the load stays fixed in: "ground" for a dead load
+        (it gives a load stiffness), the loaded body itself for a follower load.
+    """
+
+    name: str
+    body: str
+    location: sp.Matrix
+    force: sp.Matrix
+    moment: sp.Matrix
+    frame: str
+
+    def __init__(self, name, body, location=(0, 0, 0), force=(0, 0, 0), moment=(0, 0, 0),
+                 frame="ground"):
+        set_ = object.__setattr__
+        set_(self, "name", str(name))
+        set_(self, "body", body_name(body))
+        set_(self, "location", vector3(location, name, "location"))
+        set_(self, "force", vector3(force, name, "force"))
+        set_(self, "moment", vector3(moment, name, "moment"))
+        set_(self, "frame", body_name(frame))
+
+    @property
+    def bodies(self) -> tuple[str, str]:
+        return (self.body, self.frame)
+
+
+def weight(body, g=9.81) -> Load:
+    """The weight of a body: a dead load ``m g`` along -z at its centre of mass.
+
+    Parameters
+    ----------
+    body : Body
+    g : number, expr or 3-vector, default 9.81
+        Gravitational acceleration [m/s^2]; a scalar acts along -z.
+
+    Returns
+    -------
+    Load
+        Named ``"<body> weight"``.
+    """
+    try:
+        gvec = vector3(g, body.name, "g")
+    except Exception:
+        gvec = sp.Matrix([0, 0, -scalar(g)])
+    return Load(f"{body.name} weight", body, body.location, force=body.mass * gvec)

@@ -1,0 +1,124 @@
+"""Point items: rigid (holonomic) point, flexible point, nonholonomic point.
+
+``forces``/``moments`` count the constrained (or elastic) directions, with
+EoM's meaning: 3 = all three global axes, 2 = the plane perpendicular to
+``axis``, 1 = along ``axis``, 0 = none.  Body 1 minus body 2 is the sense of
+every relative motion.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ._base import body_name, check_count, pair, scalar, vector3
+
+
+def _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis):
+    set_ = object.__setattr__
+    set_(self, "name", str(name))
+    set_(self, "bodies", tuple(body_name(b) for b in pair(bodies, name, "bodies")))
+    set_(self, "location", vector3(location, name, "location"))
+    set_(self, "forces", check_count(name, "forces", forces))
+    set_(self, "moments", check_count(name, "moments", moments))
+    set_(self, "axis", None if axis is None else vector3(axis, name, "axis"))
+    set_(self, "rolling_axis",
+         None if rolling_axis is None else vector3(rolling_axis, name, "rolling_axis"))
+
+
+@dataclass(frozen=True, init=False)
+class RigidPoint:
+    """A rigid point constraint (hinge, slider, ball joint, contact...).
+
+    Parameters
+    ----------
+    name : str
+    bodies : (str or Body, str or Body)
+    location : 3-vector
+        The joint point [m].
+    forces, moments : int 0..3
+        Constrained translations and rotations (see module docstring).
+        Examples: hinge about ``axis``: 3, 2; slider along ``axis``: 2, 3;
+        ball joint: 3, 0.
+    axis : unit 3-vector, optional
+        Needed when ``forces`` or ``moments`` is 1 or 2.
+    rolling_axis : unit 3-vector, optional
+        For rolling contacts (body 1 rolls on body 2); affects only the tangent
+        stiffness.
+    """
+
+    name: str
+    bodies: tuple[str, str]
+    location: sp.Matrix
+    forces: int
+    moments: int
+    axis: sp.Matrix | None
+    rolling_axis: sp.Matrix | None
+
+    def __init__(self, name, bodies, location, forces, moments, axis=None, rolling_axis=None):
+        _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis)
+
+
+@dataclass(frozen=True, init=False)
+class NhPoint:
+    """A nonholonomic point constraint: relative *velocity* is zero, not displacement.
+
+    Same fields as :class:`RigidPoint` (without ``rolling_axis``).  Typical
+    use: a tyre that cannot slip sideways (``forces=1``, ``axis`` lateral).
+    """
+
+    name: str
+    bodies: tuple[str, str]
+    location: sp.Matrix
+    forces: int
+    moments: int
+    axis: sp.Matrix | None
+    rolling_axis: sp.Matrix | None
+
+    def __init__(self, name, bodies, location, forces, moments, axis=None):
+        _point_fields(self, name, bodies, location, forces, moments, axis, None)
+
+
+@dataclass(frozen=True, init=False)
+class FlexPoint:
+    """A point spring-damper with translational and/or rotational stiffness.
+
+    Parameters
+    ----------
+    name : str
+    bodies : (str or Body, str or Body)
+    location : 3-vector [m]
+    forces, moments : int 0..3
+        Elastic translations and rotations (see module docstring).
+    axis : unit 3-vector, optional
+    stiffness : (k, k_rot), default (0, 0)
+        [N/m], [N m/rad], repeated along each elastic direction.
+    damping : (c, c_rot), default (0, 0)
+        [N s/m], [N m s/rad].
+    s_mtx, d_mtx : square matrix, optional
+        Full stiffness / damping matrices in the item's direction basis
+        (rows: forces then moments); override ``stiffness``/``damping``.
+    rolling_axis : unit 3-vector, optional
+    """
+
+    name: str
+    bodies: tuple[str, str]
+    location: sp.Matrix
+    forces: int
+    moments: int
+    axis: sp.Matrix | None
+    rolling_axis: sp.Matrix | None
+    stiffness: tuple
+    damping: tuple
+    s_mtx: sp.Matrix | None
+    d_mtx: sp.Matrix | None
+
+    def __init__(self, name, bodies, location, forces, moments, axis=None, stiffness=(0, 0),
+                 damping=(0, 0), s_mtx=None, d_mtx=None, rolling_axis=None):
+        _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis)
+        set_ = object.__setattr__
+        set_(self, "stiffness", tuple(scalar(k) for k in pair(stiffness, name, "stiffness")))
+        set_(self, "damping", tuple(scalar(c) for c in pair(damping, name, "damping")))
+        set_(self, "s_mtx", None if s_mtx is None else sp.Matrix(s_mtx).applyfunc(scalar))
+        set_(self, "d_mtx", None if d_mtx is None else sp.Matrix(d_mtx).applyfunc(scalar))

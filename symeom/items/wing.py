@@ -1,0 +1,209 @@
+"""Aerodynamic surface item (thesis Chapter 3).
+
+Axes are the vehicle's: x forward, y left, z up, with the body-frame velocity
+perturbation ``w = [u, v, w, p, q, r]`` of the wing's body at the wing point.
+The wing adds the aerodynamic force ``f = (q S / U) A w`` where ``A`` is the
+bracket of thesis eq. 3.39::
+
+    [ CXu   0      CXw   0         c/2 CXq    0        ]
+    [ 0     CYv    0     b/2 CYp   0          b/2 CYr  ]
+    [ CZu   0      CZw   0         c/2 CZq    0        ]
+    [ 0     b Clv  0     b^2/2 Clp 0          b^2/2 Clr]
+    [ c Cmu 0      c Cmw 0         c^2/2 Cmq  0        ]
+    [ 0     b Cnv  0     b^2/2 Cnp 0          b^2/2 Cnr]
+
+with ``q = rho U^2 / 2``, ``S = span * chord``, ``b = span``, ``c = chord``.
+In EoM's terms it is a flex point to ground with damping matrix
+``-(q S / U) A``.  Because ``w_z = z' + U theta_y``, a tilt of the body at
+speed U changes the angle of attack: a stiffness ``q S CZw`` per radian, and a
+plunge velocity damps (eq. 3.12).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..errors import ModelError
+from ._base import body_name, scalar, vector3
+
+DERIVATIVE_NAMES = (
+    "CXu", "CXw", "CXq", "CYv", "CYp", "CYr", "CZu", "CZw", "CZq",
+    "Clv", "Clp", "Clr", "Cmu", "Cmw", "Cmq", "Cnv", "Cnp", "Cnr",
+)
+STATIC_NAMES = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
+
+
+@dataclass(frozen=True, init=False)
+class Wing:
+    """An aerodynamic surface attached to a body.
+
+    Parameters
+    ----------
+    name : str
+    body : str or Body
+        The body the wing is fixed to.
+    location : 3-vector
+        Reference point (quarter chord) [m].
+    span, chord : number or expr
+        [m], both positive.
+    derivatives : dict
+        Stability derivatives (names in ``DERIVATIVE_NAMES``; missing ones are
+        zero), per radian, in the x-forward / z-up axes above.
+    rho : number, default 1.23
+        Air density [kg/m^3].
+    airspeed : number or expr, optional
+        Airspeed U [m/s]; default: the body's nominal forward speed.
+    static : dict, optional
+        Static coefficients ``CX, CY, CZ, Cl, Cm, Cn`` at the reference state;
+        their force ``q S [CX, CY, CZ, b Cl, c Cm, b Cn]`` enters the static
+        equilibrium (preload) as a follower load.  ``None``: no static load.
+    """
+
+    name: str
+    body: str
+    location: sp.Matrix
+    span: sp.Expr
+    chord: sp.Expr
+    derivatives: dict
+    rho: sp.Expr
+    airspeed: sp.Expr | None
+    static: dict | None
+
+    def __init__(self, name, body, location, span, chord, derivatives=None, rho=1.23,
+                 airspeed=None, static=None):
+        set_ = object.__setattr__
+        set_(self, "name", str(name))
+        set_(self, "body", body_name(body))
+        set_(self, "location", vector3(location, name, "location"))
+        span, chord = scalar(span), scalar(chord)
+        for label, v in (("span", span), ("chord", chord)):
+            if v.is_number and not v > 0:
+                raise ModelError(name, f"{label} must be positive, got {v}")
+            if v.is_nonpositive:
+                raise ModelError(name, f"{label} must be positive, got {v}")
+        set_(self, "span", span)
+        set_(self, "chord", chord)
+        derivatives = dict(derivatives or {})
+        bad = sorted(set(derivatives) - set(DERIVATIVE_NAMES))
+        if bad:
+            raise ModelError(name, f"unknown derivative name(s) {', '.join(bad)}; "
+                                   f"known: {', '.join(DERIVATIVE_NAMES)}")
+        set_(self, "derivatives", {k: scalar(v) for k, v in derivatives.items()})
+        set_(self, "rho", scalar(rho))
+        set_(self, "airspeed", None if airspeed is None else scalar(airspeed))
+        if static is not None:
+            bad = sorted(set(static) - set(STATIC_NAMES))
+            if bad:
+                raise ModelError(name, f"unknown static coefficient(s) {', '.join(bad)}")
+            static = {k: scalar(v) for k, v in static.items()}
+        set_(self, "static", static)
+
+    @property
+    def bodies(self) -> tuple[str, str]:
+        return (self.body, "ground")
+
+    @property
+    def area(self) -> sp.Expr:
+        """Planform area S = span * chord [m^2]."""
+        return self.span * self.chord
+
+    def speed(self, body) -> sp.Expr:
+        """Airspeed U [m/s] (the body's forward speed unless given)."""
+        U = self.airspeed if self.airspeed is not None else body.velocity[0]
+        if U == 0:
+            raise ModelError(self.name, "zero airspeed: the body has no forward speed and no "
+                                        "airspeed is given, so q S / U is undefined")
+        return U
+
+    def bracket(self) -> sp.Matrix:
+        """The 6x6 bracket of thesis eq. 3.39 (dimensionless coefficients times lengths)."""
+        d = {k: self.derivatives.get(k, 0) for k in DERIVATIVE_NAMES}
+        b, c = self.span, self.chord
+        A = sp.zeros(6, 6)
+        A[0, 0], A[0, 2], A[0, 4] = d["CXu"], d["CXw"], c / 2 * d["CXq"]
+        A[1, 1], A[1, 3], A[1, 5] = d["CYv"], b / 2 * d["CYp"], b / 2 * d["CYr"]
+        A[2, 0], A[2, 2], A[2, 4] = d["CZu"], d["CZw"], c / 2 * d["CZq"]
+        A[3, 1], A[3, 3], A[3, 5] = b * d["Clv"], b**2 / 2 * d["Clp"], b**2 / 2 * d["Clr"]
+        A[4, 0], A[4, 2], A[4, 4] = c * d["Cmu"], c * d["Cmw"], c**2 / 2 * d["Cmq"]
+        A[5, 1], A[5, 3], A[5, 5] = b * d["Cnv"], b**2 / 2 * d["Cnp"], b**2 / 2 * d["Cnr"]
+        return A
+
+    def damping_matrix(self, body) -> sp.Matrix:
+        """EoM-style damping matrix ``-(q S / U) A`` [N s/m, ...] (force = -D w)."""
+        U = self.speed(body)
+        return -(self.rho * U * self.area / 2) * self.bracket()
+
+    def static_force(self, body) -> sp.Matrix | None:
+        """Static force and moment at the wing point, body axes [N, N m], or None."""
+        if not self.static:
+            return None
+        U = self.speed(body)
+        qS = self.rho * U**2 / 2 * self.area
+        s = {k: self.static.get(k, 0) for k in STATIC_NAMES}
+        b, c = self.span, self.chord
+        return qS * sp.Matrix([s["CX"], s["CY"], s["CZ"], b * s["Cl"], c * s["Cm"], b * s["Cn"]])
+
+    @classmethod
+    def flat_plate(cls, name, body, location, span, chord, alpha0=0, cl_alpha=2 * sp.pi,
+                   rho=1.23, airspeed=None, orientation="horizontal", static_load=True):
+        """A thin flat-plate wing with derivatives estimated from its geometry.
+
+        Thesis eqs. 3.43-3.46 with ``AR = span / chord``::
+
+            CL_alpha = cl_alpha / (1 + cl_alpha / (pi AR))
+            CL0 = CL_alpha alpha0,  CD0 = CL0^2 / (pi AR),  CD_alpha = 2 CL0 CL_alpha / (pi AR)
+
+        and, in the x-forward / z-up axes (angle of attack ``alpha = alpha0 - w/U``)::
+
+            CXu = -2 CD0,  CXw = CD_alpha - CL0,  CZu = 2 CL0,  CZw = -(CL_alpha + CD0)
+
+        A ``"vertical"`` fin has its lift along y instead (side force from
+        sideslip ``v/U``): ``CYv = -(CL_alpha + CD0)``, ``CXu = -2 CD0``.
+
+        Parameters
+        ----------
+        alpha0 : number or expr
+            Reference angle of attack [rad] (negative: downforce).
+        cl_alpha : number or expr, default 2 pi
+            2-D lift slope [1/rad].
+        static_load : bool, default True
+            Put the static lift and drag ``q S (CL0, CD0)`` into the preload.
+        """
+        span, chord, alpha0, cla = scalar(span), scalar(chord), scalar(alpha0), scalar(cl_alpha)
+        AR = span / chord
+        CLa = cla / (1 + cla / (sp.pi * AR))
+        CL0 = CLa * alpha0
+        CD0 = CL0**2 / (sp.pi * AR)
+        CDa = 2 * CL0 * CLa / (sp.pi * AR)
+        if orientation == "horizontal":
+            der = {"CXu": -2 * CD0, "CXw": CDa - CL0, "CZu": 2 * CL0, "CZw": -(CLa + CD0)}
+            static = {"CX": -CD0, "CZ": CL0}
+        elif orientation == "vertical":
+            der = {"CXu": -2 * CD0, "CYv": -(CLa + CD0)}
+            static = {"CX": -CD0, "CY": CL0}
+        else:
+            raise ModelError(name, f"orientation must be 'horizontal' or 'vertical', "
+                                   f"got {orientation!r}")
+        return cls(name, body, location, span, chord, derivatives=der, rho=rho,
+                   airspeed=airspeed, static=static if static_load else None)
+
+
+def thesis_a2_derivatives(span, chord, alpha0=-5 * sp.pi / 180, cl_alpha=2 * sp.pi) -> dict:
+    """The wing derivatives exactly as the thesis input file (Appendix A.2) writes them.
+
+    ``CXu = -2 CD0, CXw = -CD_alpha + CL0, CZu = 2 CL0, CZw = -CL_alpha - CD0``.
+    This differs from :meth:`Wing.flat_plate` in the sign of ``CXw``: the thesis
+    takes it from the aircraft (z-down) table, while ``CZu`` is z-up; in
+    consistent z-up axes ``CXw = CD_alpha - CL0``.  Use this set to reproduce
+    the thesis numbers (Tables B.3-B.4).
+    """
+    span, chord = scalar(span), scalar(chord)
+    alpha0, cla = scalar(alpha0), scalar(cl_alpha)
+    AR = span / chord
+    CLa = cla / (1 + cla / (sp.pi * AR))
+    CL0 = CLa * alpha0
+    CDa = (2 * CL0 * CLa) / (sp.pi * AR)
+    CD0 = CL0**2 / (sp.pi * AR)
+    return {"CXu": -2 * CD0, "CXw": -CDa + CL0, "CZu": 2 * CL0, "CZw": -CLa - CD0}

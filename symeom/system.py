@@ -1,0 +1,90 @@
+"""A mechanical system: an ordered collection of items."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from .errors import DuplicateNameError, ModelError
+from .items import Body
+from .parameters import Parameter
+
+GROUND = "ground"
+
+
+class System:
+    """An ordered collection of items (bodies, connectors, loads, inputs, outputs).
+
+    Parameters
+    ----------
+    name : str
+        Name of the system (used in reports and as the python-control name).
+    parameters : list of Parameter, optional
+        The model's symbolic parameters with their default numbers and units
+        (set by the model functions in ``models/``).
+
+    Notes
+    -----
+    The body ``"ground"`` is reserved: it is the fixed inertial frame and need
+    not be added.
+
+    Examples
+    --------
+    >>> from symeom import System, Body, Spring
+    >>> s = System("smd")
+    >>> block = s.add(Body("block", mass=1, location=(0, 0, 1)))
+    >>> _ = s.add(Spring("spring", ("block", "ground"), ((0, 0, 1), (0, 0, 0)), stiffness=4))
+    >>> s["block"].mass
+    1
+    """
+
+    def __init__(self, name: str, parameters: Iterable[Parameter] | None = None):
+        self.name = str(name)
+        self.items: list = []
+        self._by_name: dict[str, object] = {}
+        self.parameters: list[Parameter] = list(parameters or [])
+
+    def add(self, item):
+        """Add an item and return it.
+
+        Raises
+        ------
+        DuplicateNameError
+            If an item of that name exists already (or the name is "ground").
+        """
+        name = getattr(item, "name", None)
+        if not isinstance(name, str) or not name:
+            raise ModelError(None, f"every item needs a non-empty name, got {item!r}")
+        if name == GROUND:
+            raise DuplicateNameError(name, "the name 'ground' is reserved for the fixed frame")
+        if name in self._by_name:
+            raise DuplicateNameError(name, "an item of this name is already in the system")
+        self.items.append(item)
+        self._by_name[name] = item
+        return item
+
+    def __getitem__(self, name: str):
+        try:
+            return self._by_name[name]
+        except KeyError:
+            raise KeyError(f"no item named {name!r} in system {self.name!r}") from None
+
+    def __contains__(self, name: str) -> bool:
+        return name in self._by_name
+
+    def __iter__(self):
+        return iter(self.items)
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    @property
+    def bodies(self) -> list[Body]:
+        """The bodies, in definition order (ground excluded)."""
+        return [i for i in self.items if isinstance(i, Body)]
+
+    def of_type(self, cls) -> list:
+        """Items of one class, in definition order."""
+        return [i for i in self.items if isinstance(i, cls)]
+
+    def __repr__(self) -> str:
+        return f"System({self.name!r}, {len(self.items)} items)"
