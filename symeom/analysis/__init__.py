@@ -1,0 +1,94 @@
+"""Analysis toolkit for numeric linear models (state space or compiled symeom models).
+
+Everything here works on a :class:`control.StateSpace` with named signals or on a
+*compiled model* (``states``, ``inputs``, ``outputs``, ``parameters``,
+``state_space(**params)``, ``ss(**params)``, ``eigenvalues(**params)``, broadcasting over
+array parameters); nothing depends on the symbolic derivation.  Plotting functions import
+matplotlib lazily and return ``(fig, ax, lines)``.
+
+Modules
+-------
+modal       eigenvalue tables (thesis Appendix B conventions), mode shapes, gains, zeros,
+            Hankel singular values
+frequency   batched frequency response and the wheelbase filter (thesis 4.3.1)
+time        exact ZOH/FOH simulation, impulse and step responses, delayed inputs
+road        ISO 8608 random roads (thesis 4.3, EoM ``random_road``)
+ride        frequency-domain RMS on random roads, ISO 2631-1 weightings
+stability   stability margin and critical speed
+sweep       eigenvalue sweeps over parameter grids with mode tracking (optional dask)
+"""
+
+from .frequency import (
+    FrequencyResponse,
+    default_frequency_grid_hz,
+    evaluate_transfer,
+    frequency_response,
+    wheelbase_filter,
+)
+from .modal import (
+    ModalRow,
+    ModalTable,
+    ModeShapes,
+    dc_gain,
+    hankel_singular_values,
+    modal_order,
+    modal_properties,
+    modal_table,
+    mode_shapes,
+    transmission_zeros,
+)
+from .ride import (
+    ISO2631_PARAMETERS,
+    RmsResult,
+    iso2631_weighting,
+    output_rms,
+    ride_rms,
+    road_psd_time,
+    weighted_rms_acceleration,
+)
+from .road import N0_CYC_M, RandomRoad, psd_level, random_road, road_inputs, road_psd
+from .stability import CriticalSpeed, critical_speed, stability_margin
+from .sweep import SweepResult, sweep, track_eigenvalues
+from .time import delayed_input, discretize, impulse, simulate, step
+
+__all__ = [
+    "CriticalSpeed",
+    "FrequencyResponse",
+    "ISO2631_PARAMETERS",
+    "ModalRow",
+    "ModalTable",
+    "ModeShapes",
+    "N0_CYC_M",
+    "RandomRoad",
+    "RmsResult",
+    "SweepResult",
+    "critical_speed",
+    "dc_gain",
+    "default_frequency_grid_hz",
+    "delayed_input",
+    "discretize",
+    "evaluate_transfer",
+    "frequency_response",
+    "hankel_singular_values",
+    "impulse",
+    "iso2631_weighting",
+    "modal_order",
+    "modal_properties",
+    "modal_table",
+    "mode_shapes",
+    "output_rms",
+    "psd_level",
+    "random_road",
+    "ride_rms",
+    "road_inputs",
+    "road_psd",
+    "road_psd_time",
+    "simulate",
+    "stability_margin",
+    "step",
+    "sweep",
+    "track_eigenvalues",
+    "transmission_zeros",
+    "weighted_rms_acceleration",
+    "wheelbase_filter",
+]

@@ -1,0 +1,208 @@
+"""Shared plumbing of :mod:`symeom.analysis`: turning the accepted inputs into matrices.
+
+Every public analysis function accepts either
+
+1. a :class:`control.StateSpace` (with named states, inputs and outputs), or
+2. a *compiled model*: any object with attributes ``states``, ``inputs``, ``outputs``
+   (lists of str), ``parameters`` (objects with ``.name``, ``.default``, ``.unit``) and a
+   method ``state_space(**params) -> (A, B, C, D)`` whose results broadcast over array
+   valued parameters (shape ``S + (n, n)`` etc.).
+
+A plain ``(A, B, C, D)`` tuple of arrays is accepted too (states, inputs and outputs are
+then named ``x0, x1, ...``, ``u0, ...``, ``y0, ...``).
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = ["LinearSystem", "as_linear_system", "is_compiled_model", "resolve_indices"]
+
+
+def is_compiled_model(obj: Any) -> bool:
+    """Return True if ``obj`` looks like a compiled symeom model (duck typing)."""
+    return hasattr(obj, "state_space") and hasattr(obj, "states") and not _is_statespace(obj)
+
+
+def _is_statespace(obj: Any) -> bool:
+    # an object can only be a StateSpace if python-control has been imported already,
+    # so avoid importing it (slow) just for this check
+    control = sys.modules.get("control")
+    return control is not None and isinstance(obj, control.StateSpace)
+
+
+@dataclass
+class LinearSystem:
+    """Numeric linear system ``x' = A x + B u``, ``y = C x + D u`` with names.
+
+    The matrices may carry leading batch dimensions ``S`` (``A`` of shape ``S + (n, n)``)
+    when a compiled model was evaluated with array-valued parameters.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    states: list[str]
+    inputs: list[str]
+    outputs: list[str]
+    name: str = ""
+    params: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """Leading (parameter) dimensions ``S`` of the matrices."""
+        return self.A.shape[:-2]
+
+    @property
+    def n_states(self) -> int:
+        return self.A.shape[-1]
+
+    def require_unbatched(self, what: str) -> None:
+        """Raise ``ValueError`` if the system has batch dimensions."""
+        if self.batch_shape:
+            raise ValueError(
+                f"{what} needs scalar parameter values; got parameter arrays giving batch "
+                f"shape {self.batch_shape} (use symeom.analysis.sweep for parameter grids)"
+            )
+
+    def select(
+        self,
+        inputs: Sequence[str | int] | str | int | None = None,
+        outputs: Sequence[str | int] | str | int | None = None,
+    ) -> LinearSystem:
+        """Return the subsystem with the chosen inputs/outputs (names or indices)."""
+        iu = resolve_indices(inputs, self.inputs, "input")
+        iy = resolve_indices(outputs, self.outputs, "output")
+        return LinearSystem(
+            self.A,
+            self.B[..., :, iu],
+            self.C[..., iy, :],
+            self.D[..., iy, :][..., :, iu],
+            list(self.states),
+            [self.inputs[i] for i in iu],
+            [self.outputs[i] for i in iy],
+            self.name,
+            dict(self.params),
+        )
+
+
+def resolve_indices(
+    selection: Sequence[str | int] | str | int | None, names: Sequence[str], kind: str
+) -> list[int]:
+    """Translate names or indices into a list of indices into ``names``.
+
+    ``None`` selects everything; a single str/int selects one entry.
+    """
+    if selection is None:
+        return list(range(len(names)))
+    if isinstance(selection, str | int | np.integer):
+        selection = [selection]
+    out = []
+    for s in selection:
+        if isinstance(s, str):
+            if s not in names:
+                raise KeyError(f"unknown {kind} {s!r}; available: {list(names)}")
+            out.append(list(names).index(s))
+        else:
+            i = int(s)
+            if not -len(names) <= i < len(names):
+                raise IndexError(f"{kind} index {i} out of range for {len(names)} {kind}s")
+            out.append(i % len(names))
+    return out
+
+
+def _labels(obj: Any, attr: str, n: int, prefix: str) -> list[str]:
+    names = getattr(obj, attr, None)
+    if names is None:
+        return [f"{prefix}{i}" for i in range(n)]
+    names = list(names)
+    if len(names) != n:
+        return [f"{prefix}{i}" for i in range(n)]
+    return [str(s) for s in names]
+
+
+def as_linear_system(sys: Any, **params: Any) -> LinearSystem:
+    """Convert a StateSpace, compiled model or ``(A, B, C, D)`` tuple to :class:`LinearSystem`.
+
+    Parameters
+    ----------
+    sys : control.StateSpace, compiled model or tuple
+        The system.  Parameter values ``params`` are only allowed for compiled models.
+    **params
+        Parameter values forwarded to ``sys.state_space``.
+
+    Returns
+    -------
+    LinearSystem
+
+    Examples
+    --------
+    >>> import control
+    >>> lin = as_linear_system(control.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]]))
+    >>> lin.A.shape
+    (1, 1)
+    """
+    if _is_statespace(sys):
+        if params:
+            raise TypeError(
+                "parameter values were given but a control.StateSpace has no parameters: "
+                f"{sorted(params)}"
+            )
+        A, B, C, D = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
+        n, m, p = A.shape[0], B.shape[1], C.shape[0]
+        return LinearSystem(
+            A,
+            B,
+            C,
+            D,
+            [str(s) for s in sys.state_labels] if n else [],
+            [str(s) for s in sys.input_labels] if m else [],
+            [str(s) for s in sys.output_labels] if p else [],
+            str(getattr(sys, "name", "") or ""),
+        )
+    if is_compiled_model(sys):
+        A, B, C, D = (np.asarray(m) for m in sys.state_space(**params))
+        n, m, p = A.shape[-1], B.shape[-1], C.shape[-2]
+        return LinearSystem(
+            A,
+            B,
+            C,
+            D,
+            _labels(sys, "states", n, "x"),
+            _labels(sys, "inputs", m, "u"),
+            _labels(sys, "outputs", p, "y"),
+            str(getattr(sys, "name", "") or ""),
+            dict(params),
+        )
+    if isinstance(sys, tuple | list) and len(sys) == 4:
+        if params:
+            raise TypeError("parameter values were given for a plain (A, B, C, D) tuple")
+        A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in sys)
+        n, m, p = A.shape[-1], B.shape[-1], C.shape[-2]
+        return LinearSystem(
+            A,
+            B,
+            C,
+            D,
+            [f"x{i}" for i in range(n)],
+            [f"u{i}" for i in range(m)],
+            [f"y{i}" for i in range(p)],
+        )
+    raise TypeError(
+        "expected a control.StateSpace, a compiled symeom model (with .state_space()) or an "
+        f"(A, B, C, D) tuple; got {type(sys).__name__}"
+    )
+
+
+def batched_eigvals(sys: Any, **params: Any) -> np.ndarray:
+    """Eigenvalues, shape ``S + (n,)``, using ``sys.eigenvalues`` when the model has it."""
+    if is_compiled_model(sys) and hasattr(sys, "eigenvalues"):
+        return np.asarray(sys.eigenvalues(**params))
+    lin = as_linear_system(sys, **params)
+    return np.linalg.eigvals(lin.A)

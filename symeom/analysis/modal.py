@@ -1,0 +1,634 @@
+"""Modal analysis: eigenvalue tables, mode shapes, steady-state gains, zeros, Hankel values.
+
+Conventions follow the thesis Appendix B (Tables B.1-B.4) and EoM's ``write_output``:
+
+* ``real``, ``imag`` : Re(s), Im(s) in rad/s; ``real_hz``, ``imag_hz`` = Re/2π, Im/2π.
+* ``omega_n_hz`` : natural frequency ``|s| / 2π`` in Hz.
+* ``zeta`` : damping ratio ``-Re(s) / |s|`` (negative = unstable).
+* ``tau_s`` : time constant ``-1 / Re(s)`` in s (negative = unstable, ``inf`` if Re = 0).
+* ``period_s`` : damped period ``2π / |Im(s)|`` in s (EoM's "lambda").
+* Real roots (``|Im(s)| <= 1e-10``) get NaN for ``omega_n_hz``, ``zeta`` and ``period_s``;
+  ``tau_s`` is still ``-1/Re(s)``.  Oscillatory roots are listed twice (both conjugates).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, NamedTuple
+
+import numpy as np
+import scipy.linalg
+from scipy.optimize import linear_sum_assignment
+
+from ._core import as_linear_system, resolve_indices
+
+__all__ = [
+    "ModalRow",
+    "ModalTable",
+    "ModeShapes",
+    "dc_gain",
+    "hankel_singular_values",
+    "modal_order",
+    "modal_properties",
+    "modal_table",
+    "mode_shapes",
+    "transmission_zeros",
+]
+
+#: |Im(s)| at or below this is a real root (thesis/2019 EoM convention).
+IMAG_TOL = 1e-10
+
+_COLUMNS = (
+    ("real", "real [rad/s]"),
+    ("imag", "imag [rad/s]"),
+    ("real_hz", "real [Hz]"),
+    ("imag_hz", "imag [Hz]"),
+    ("omega_n_hz", "omega_n [Hz]"),
+    ("zeta", "zeta [-]"),
+    ("tau_s", "tau [s]"),
+    ("period_s", "period [s]"),
+)
+
+
+def modal_properties(eigenvalues: Any, imag_tol: float = IMAG_TOL) -> dict[str, np.ndarray]:
+    """Modal quantities of eigenvalues of any shape (element-wise).
+
+    Parameters
+    ----------
+    eigenvalues : array_like of complex
+        Eigenvalues ``s`` [rad/s].
+    imag_tol : float
+        Roots with ``|Im(s)| <= imag_tol`` are treated as real.
+
+    Returns
+    -------
+    dict of ndarray
+        Keys ``real``, ``imag`` [rad/s], ``real_hz``, ``imag_hz`` [Hz], ``omega_n_hz`` [Hz],
+        ``zeta`` [-], ``tau_s`` [s] and ``period_s`` [s], each with the shape of the input.
+        Real roots have NaN ``omega_n_hz``, ``zeta`` and ``period_s``; a root with Re = 0
+        has ``tau_s = inf``.
+
+    Examples
+    --------
+    >>> p = modal_properties([-1 + 2j, -3.0])
+    >>> float(p["zeta"][0]), bool(np.isnan(p["zeta"][1])), float(p["tau_s"][1])
+    (0.4472135954999579, True, 0.3333333333333333)
+    """
+    s = np.asarray(eigenvalues, dtype=complex)
+    re, im = s.real, s.imag
+    mag = np.abs(s)
+    real_root = np.abs(im) <= imag_tol
+    with np.errstate(divide="ignore", invalid="ignore"):
+        omega_n = mag / (2 * np.pi)
+        zeta = -re / mag
+        tau = np.where(re == 0, np.inf, -1.0 / np.where(re == 0, 1.0, re))
+        period = 2 * np.pi / np.abs(im)
+    nan = np.full(s.shape, np.nan)
+    return {
+        "real": re.copy(),
+        "imag": im.copy(),
+        "real_hz": re / (2 * np.pi),
+        "imag_hz": im / (2 * np.pi),
+        "omega_n_hz": np.where(real_root, nan, omega_n),
+        "zeta": np.where(real_root, nan, zeta),
+        "tau_s": tau,
+        "period_s": np.where(real_root, nan, period),
+    }
+
+
+def modal_order(eigenvalues: Any, imag_tol: float = IMAG_TOL) -> np.ndarray:
+    """Deterministic display order of a 1-D set of eigenvalues.
+
+    Order: by descending ``|s|``; complex-conjugate pairs are kept together with the
+    positive-imaginary member first; ties in ``|s|`` are broken by descending ``Im`` and
+    then ascending ``Re``.  Conjugates are paired explicitly (minimal-distance assignment),
+    so roundoff in ``|s|`` cannot separate them.
+
+    Parameters
+    ----------
+    eigenvalues : array_like, shape (n,)
+    imag_tol : float
+        ``|Im(s)| <= imag_tol`` counts as a real root.
+
+    Returns
+    -------
+    ndarray of int, shape (n,)
+        Permutation such that ``eigenvalues[order]`` is sorted.
+
+    Examples
+    --------
+    >>> s = np.array([-1.0, -1 - 5j, -2 + 1j, -1 + 5j, -2 - 1j])
+    >>> s[modal_order(s)]
+    array([-1.+5.j, -1.-5.j, -2.+1.j, -2.-1.j, -1.+0.j])
+    """
+    s = np.asarray(eigenvalues, dtype=complex).ravel()
+    idx = np.arange(s.size)
+    pos = idx[s.imag > imag_tol]
+    neg = idx[s.imag < -imag_tol]
+    real = idx[np.abs(s.imag) <= imag_tol]
+    units: list[tuple[float, float, float, list[int]]] = []
+    if pos.size == neg.size and pos.size:
+        cost = np.abs(s[pos][:, None] - np.conj(s[neg])[None, :])
+        r, c = linear_sum_assignment(cost)
+        for i, j in zip(r, c, strict=True):
+            rep = s[pos[i]]
+            units.append((-abs(rep), -rep.imag, rep.real, [int(pos[i]), int(neg[j])]))
+    else:
+        for i in np.concatenate([pos, neg]):
+            rep = s[i]
+            units.append((-abs(rep), -rep.imag, rep.real, [int(i)]))
+    for i in real:
+        rep = s[i]
+        units.append((-abs(rep), -rep.imag, rep.real, [int(i)]))
+    units.sort(key=lambda u: (u[0], u[1], u[2]))
+    return np.array([i for u in units for i in u[3]], dtype=int)
+
+
+class ModalRow(NamedTuple):
+    """One row of a :class:`ModalTable` (units as in the column names)."""
+
+    num: int
+    eigenvalue: complex
+    real: float
+    imag: float
+    real_hz: float
+    imag_hz: float
+    omega_n_hz: float
+    zeta: float
+    tau_s: float
+    period_s: float
+
+
+def _fmt(x: float, width: int = 12) -> str:
+    if isinstance(x, float) and np.isnan(x):
+        return f"{'NaN':>{width}}"
+    if isinstance(x, float) and np.isinf(x):
+        return f"{('inf' if x > 0 else '-inf'):>{width}}"
+    if x == 0:
+        return f"{'0':>{width}}"
+    return f"{x:>{width}.4g}"
+
+
+@dataclass
+class ModalTable:
+    """Eigenvalue table in the thesis Appendix B conventions.
+
+    Attributes
+    ----------
+    eigenvalues : ndarray of complex, shape (n,)
+        Eigenvalues [rad/s] in display order (see :func:`modal_order`).
+    params : dict
+        Parameter values used (for compiled models), informational.
+    imag_tol : float
+        Real-root tolerance on ``|Im|``.
+
+    Examples
+    --------
+    >>> import control
+    >>> tab = modal_table(control.ss([[0, 1], [-4, -0.4]], [[0], [1]], [[1, 0]], [[0]]))
+    >>> [round(r.omega_n_hz * 2 * np.pi, 6) for r in tab.rows]
+    [2.0, 2.0]
+    """
+
+    eigenvalues: np.ndarray
+    params: dict[str, Any]
+    imag_tol: float = IMAG_TOL
+
+    @property
+    def properties(self) -> dict[str, np.ndarray]:
+        """Column arrays (see :func:`modal_properties`)."""
+        return modal_properties(self.eigenvalues, self.imag_tol)
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        # column access: tab.zeta, tab.omega_n_hz, ...
+        if name in dict(_COLUMNS):
+            return self.properties[name]
+        raise AttributeError(name)
+
+    def __len__(self) -> int:
+        return len(self.eigenvalues)
+
+    def __getitem__(self, i: int) -> ModalRow:
+        """Row ``i`` (0-based; ``row.num`` is 1-based)."""
+        return self.rows[i]
+
+    @property
+    def rows(self) -> list[ModalRow]:
+        """List of :class:`ModalRow`, numbered from 1 like the thesis tables."""
+        p = self.properties
+        return [
+            ModalRow(
+                i + 1,
+                complex(s),
+                *(float(p[key][i]) for key, _ in _COLUMNS),
+            )
+            for i, s in enumerate(self.eigenvalues)
+        ]
+
+    def _header(self) -> list[str]:
+        return ["num"] + [label for _, label in _COLUMNS]
+
+    def _cells(self) -> list[list[str]]:
+        return [
+            [str(r.num)] + [_fmt(getattr(r, key), 0).strip() for key, _ in _COLUMNS]
+            for r in self.rows
+        ]
+
+    def __repr__(self) -> str:
+        head = f"{'num':>4}" + "".join(f"{label:>14}" for _, label in _COLUMNS)
+        lines = [head, "-" * len(head)]
+        for r in self.rows:
+            lines.append(f"{r.num:>4}" + "".join(_fmt(getattr(r, key), 14) for key, _ in _COLUMNS))
+        if self.params:
+            par = ", ".join(f"{k}={v}" for k, v in self.params.items())
+            lines.insert(0, f"ModalTable ({par})")
+        else:
+            lines.insert(0, "ModalTable")
+        lines.append(f"Real roots (|imag| <= {self.imag_tol:g}) have NaN omega_n, zeta, period;")
+        lines.append("negative tau denotes an unstable root.")
+        return "\n".join(lines)
+
+    def to_markdown(self) -> str:
+        """GitHub-flavoured Markdown table (4 significant digits).
+
+        Examples
+        --------
+        >>> import control
+        >>> md = modal_table(control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]])).to_markdown()
+        >>> md.splitlines()[2]
+        '| 1 | -2 | 0 | -0.3183 | 0 | NaN | NaN | 0.5 | NaN |'
+        """
+        head = self._header()
+        lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---:" for _ in head) + "|"]
+        lines += ["| " + " | ".join(c) + " |" for c in self._cells()]
+        return "\n".join(lines)
+
+    def to_latex(self, caption: str | None = None, label: str | None = None) -> str:
+        """LaTeX ``table``/``tabular`` (booktabs rules) like thesis Tables B.1-B.4.
+
+        Examples
+        --------
+        >>> import control
+        >>> tex = modal_table(control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]])).to_latex()
+        >>> "\\\\toprule" in tex
+        True
+        """
+        head = [
+            "num",
+            r"real [rad/s]",
+            r"imag [rad/s]",
+            r"real [Hz]",
+            r"imag [Hz]",
+            r"$\omega_n$ [Hz]",
+            r"$\zeta$",
+            r"$\tau$ [s]",
+            r"period [s]",
+        ]
+
+        def tex(cell: str) -> str:
+            if "e" in cell and cell not in ("NaN", "inf", "-inf"):
+                mant, exp = cell.split("e")
+                return rf"${mant}\times 10^{{{int(exp)}}}$"
+            if cell == "inf":
+                return r"$\infty$"
+            if cell == "-inf":
+                return r"$-\infty$"
+            return cell
+
+        lines = [r"\begin{table}[htbp]", r"\centering"]
+        if caption:
+            lines.append(rf"\caption{{{caption}}}")
+        if label:
+            lines.append(rf"\label{{{label}}}")
+        lines += [
+            r"\begin{tabular}{" + "r" * len(head) + "}",
+            r"\toprule",
+            " & ".join(head) + r" \\",
+            r"\midrule",
+        ]
+        lines += [" & ".join(tex(c) for c in row) + r" \\" for row in self._cells()]
+        lines += [r"\bottomrule", r"\end{tabular}", r"\end{table}"]
+        return "\n".join(lines)
+
+    def to_pandas(self):
+        """Return a ``pandas.DataFrame`` (index ``num`` from 1).
+
+        Raises
+        ------
+        ImportError
+            If pandas is not installed (it is an optional dependency).
+
+        Examples
+        --------
+        >>> import control
+        >>> df = modal_table(control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]])).to_pandas()
+        ... # doctest: +SKIP
+        """
+        try:
+            import pandas as pd
+        except ImportError as exc:  # pragma: no cover - depends on the environment
+            raise ImportError(
+                "ModalTable.to_pandas() needs pandas, which is an optional dependency: "
+                "pip install pandas"
+            ) from exc
+        p = self.properties
+        data = {"eigenvalue": self.eigenvalues}
+        data.update({key: p[key] for key, _ in _COLUMNS})
+        return pd.DataFrame(data, index=pd.RangeIndex(1, len(self) + 1, name="num"))
+
+
+def _eigvals_unbatched(sys: Any, what: str, **params: Any) -> np.ndarray:
+    lin = as_linear_system(sys, **params)
+    lin.require_unbatched(what)
+    return np.linalg.eigvals(lin.A)
+
+
+def modal_table(sys_or_compiled: Any, imag_tol: float = IMAG_TOL, **params: Any) -> ModalTable:
+    """Eigenvalue table (thesis Tables B.1-B.4 conventions) of a linear system.
+
+    Parameters
+    ----------
+    sys_or_compiled : control.StateSpace or compiled model
+        The system; for compiled models the parameter values are ``params``.
+    imag_tol : float
+        Roots with ``|Im(s)| <= imag_tol`` (default 1e-10, the thesis value) are real:
+        NaN natural frequency, damping ratio and period.
+    **params
+        Scalar parameter values of a compiled model (e.g. ``u=50``).
+
+    Returns
+    -------
+    ModalTable
+        Rows sorted by descending ``|s|``, conjugate pairs together with ``+Im`` first
+        (see :func:`modal_order`).
+
+    Examples
+    --------
+    Single-DOF oscillator ``x'' + 0.4 x' + 4 x = 4 u``: ``omega_n = 2 rad/s``, ``zeta = 0.1``.
+
+    >>> import control
+    >>> sys = control.ss([[0, 1], [-4, -0.4]], [[0], [4]], [[1, 0]], [[0]])
+    >>> tab = modal_table(sys)
+    >>> round(float(tab.zeta[0]), 12), round(float(tab.tau_s[0]), 12)
+    (0.1, 5.0)
+    """
+    s = _eigvals_unbatched(sys_or_compiled, "modal_table", **params)
+    s = s[modal_order(s, imag_tol)]
+    return ModalTable(s, dict(params), imag_tol)
+
+
+@dataclass
+class ModeShapes:
+    """Eigenvectors restricted to coordinates, EoM normalisation.
+
+    Attributes
+    ----------
+    eigenvalues : ndarray, shape (n,)
+        In :func:`modal_order` (the same order as :func:`modal_table`).
+    shapes : ndarray of complex, shape (nq, n)
+        Column ``j`` is the mode shape of ``eigenvalues[j]`` on ``coordinates``, divided
+        (complex division) so that its largest-magnitude entry equals exactly 0.5.
+    coordinates : list of str
+        Names of the rows of ``shapes``.
+    """
+
+    eigenvalues: np.ndarray
+    shapes: np.ndarray
+    coordinates: list[str]
+
+    def __repr__(self) -> str:
+        lines = ["ModeShapes"]
+        head = f"{'':>14}" + "".join(
+            f"{'mode ' + str(j + 1):>24}" for j in range(len(self.eigenvalues))
+        )
+        lines.append(head)
+        lines.append(
+            f"{'eigenvalue':>14}"
+            + "".join(f"{s.real:>11.4g}{s.imag:>+11.4g}j  " for s in self.eigenvalues)
+        )
+        for name, row in zip(self.coordinates, self.shapes, strict=True):
+            lines.append(
+                f"{name:>14}" + "".join(f"{v.real:>11.4g}{v.imag:>+11.4g}j  " for v in row)
+            )
+        return "\n".join(lines)
+
+
+def _default_coordinates(states: Sequence[str]) -> list[int]:
+    n = len(states)
+    rates = {s[: -len("_dot")] for s in states if s.endswith("_dot")}
+    pos = [i for i, s in enumerate(states) if s in rates]
+    if pos:
+        return pos
+    if n % 2 == 0:
+        return list(range(n // 2))
+    return list(range(n))
+
+
+def mode_shapes(
+    sys_or_compiled: Any,
+    coordinates: Sequence[str | int] | None = None,
+    imag_tol: float = IMAG_TOL,
+    **params: Any,
+) -> ModeShapes:
+    """Mode shapes on the position coordinates, largest entry scaled to 0.5 (EoM).
+
+    Parameters
+    ----------
+    sys_or_compiled : control.StateSpace or compiled model
+    coordinates : list of str or int, optional
+        States to keep.  Default: the states ``q`` whose rate ``q_dot`` is also a state;
+        if there are none, the first ``n/2`` states (``n`` even) or all states (``n`` odd).
+    imag_tol : float
+        Real-root tolerance used for ordering.
+    **params
+        Scalar parameter values of a compiled model.
+
+    Returns
+    -------
+    ModeShapes
+        Columns in the :func:`modal_table` order.  Each column is the eigenvector restricted
+        to ``coordinates`` divided by ``2 v[k]`` where ``k`` is its largest-magnitude entry,
+        so the largest entry is ``0.5 + 0j`` and relative phases are preserved.
+
+    Examples
+    --------
+    >>> import control
+    >>> sys = control.ss([[0, 1], [-4, -0.4]], [[0], [4]], [[1, 0]], [[0]],
+    ...                  states=["x", "x_dot"])
+    >>> ms = mode_shapes(sys)
+    >>> ms.coordinates, complex(ms.shapes[0, 0])
+    (['x'], (0.5+0j))
+    """
+    lin = as_linear_system(sys_or_compiled, **params)
+    lin.require_unbatched("mode_shapes")
+    lam, V = np.linalg.eig(lin.A)
+    order = modal_order(lam, imag_tol)
+    lam, V = lam[order], V[:, order]
+    if coordinates is None:
+        idx = _default_coordinates(lin.states)
+    else:
+        idx = resolve_indices(list(coordinates), lin.states, "state")
+    Q = V[idx, :]
+    k = np.argmax(np.abs(Q), axis=0)
+    piv = Q[k, np.arange(Q.shape[1])]
+    piv = np.where(piv == 0, 1.0, piv)
+    shapes = 0.5 * Q / piv[None, :]
+    shapes[k, np.arange(Q.shape[1])] = 0.5  # exact (complex division may round)
+    return ModeShapes(lam, shapes, [lin.states[i] for i in idx])
+
+
+def dc_gain(
+    sys_or_compiled: Any,
+    inputs: Sequence[str | int] | None = None,
+    outputs: Sequence[str | int] | None = None,
+    rcond: float = 1e-12,
+    **params: Any,
+) -> np.ndarray:
+    """Steady-state gain matrix ``-C A^-1 B + D``.
+
+    Parameters
+    ----------
+    sys_or_compiled : control.StateSpace or compiled model
+    inputs, outputs : list of str or int, optional
+        Subset (default all).
+    rcond : float
+        ``A`` is considered singular when ``1 / cond(A) < rcond``.
+    **params
+        Parameter values of a compiled model (arrays broadcast: result ``S + (ny, nu)``).
+
+    Returns
+    -------
+    ndarray, shape (ny, nu)
+        Rows are outputs, columns inputs, in the units output/input.
+
+    Raises
+    ------
+    ValueError
+        If ``A`` is singular (e.g. rigid-body modes, integrators): the steady-state gain
+        does not exist.
+
+    Examples
+    --------
+    >>> import control
+    >>> sys = control.ss([[0, 1], [-4, -0.4]], [[0], [4]], [[1, 0]], [[0]])
+    >>> dc_gain(sys)
+    array([[1.]])
+    """
+    lin = as_linear_system(sys_or_compiled, **params).select(inputs, outputs)
+    A = lin.A
+    if A.shape[-1] == 0:
+        return np.array(lin.D, dtype=float)
+    cond = np.linalg.cond(A)
+    if np.any(~np.isfinite(cond)) or np.any(1.0 / cond < rcond):
+        raise ValueError(
+            "A is singular (condition number "
+            f"{np.max(cond):.3g}): the system has a pole at s = 0 (rigid-body mode or "
+            "integrator), so the steady-state gain -C A^-1 B + D does not exist"
+        )
+    return -lin.C @ np.linalg.solve(A, lin.B) + lin.D
+
+
+def transmission_zeros(
+    sys_or_compiled: Any,
+    inputs: Sequence[str | int] | None = None,
+    outputs: Sequence[str | int] | None = None,
+    max_abs: float = 1e9,
+    **params: Any,
+) -> np.ndarray:
+    """Finite transmission zeros of a square system (EoM ``analyze`` convention).
+
+    The zeros are the finite generalized eigenvalues ``z`` of the pencil
+    ``[[A, B], [C, D]] - z [[I, 0], [0, 0]]``.
+
+    Parameters
+    ----------
+    sys_or_compiled : control.StateSpace or compiled model
+    inputs, outputs : list of str or int, optional
+        Choose a square subsystem (default all inputs/outputs; must be square).
+    max_abs : float
+        Generalized eigenvalues with ``|z| >= max_abs`` count as infinite (EoM: 1e9).
+    **params
+        Scalar parameter values of a compiled model.
+
+    Returns
+    -------
+    ndarray of complex
+        Finite zeros [rad/s], sorted by :func:`modal_order` (may be empty).
+
+    Examples
+    --------
+    Velocity output of an oscillator has a zero at ``s = 0``:
+
+    >>> import control
+    >>> sys = control.ss([[0, 1], [-4, -0.4]], [[0], [4]], [[0, 1]], [[0]])
+    >>> np.round(transmission_zeros(sys), 12)
+    array([0.+0.j])
+    """
+    lin = as_linear_system(sys_or_compiled, **params).select(inputs, outputs)
+    lin.require_unbatched("transmission_zeros")
+    n, m, p = lin.A.shape[0], lin.B.shape[1], lin.C.shape[0]
+    if m != p:
+        raise ValueError(
+            f"transmission_zeros needs a square system; got {p} outputs and {m} inputs "
+            "(choose inputs=/outputs=)"
+        )
+    M = np.block([[lin.A, lin.B], [lin.C, lin.D]])
+    N = np.zeros_like(M)
+    N[:n, :n] = np.eye(n)
+    alpha, beta = scipy.linalg.eigvals(M, N, homogeneous_eigvals=True)
+    finite = np.abs(beta) > np.abs(alpha) / max_abs
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = alpha[finite] / beta[finite]
+    z = z[np.isfinite(z) & (np.abs(z) < max_abs)]
+    return z[modal_order(z)]
+
+
+def hankel_singular_values(sys_or_compiled: Any, **params: Any) -> np.ndarray:
+    """Hankel singular values of a stable system, descending.
+
+    Computed from the controllability and observability Gramians, the solutions of
+    ``A Wc + Wc A^T + B B^T = 0`` and ``A^T Wo + Wo A + C^T C = 0``
+    (:func:`scipy.linalg.solve_continuous_lyapunov`); ``sigma_i = sqrt(eig(Wc Wo))``.
+    Units are those of output/input (time-domain gain); ``D`` does not enter.
+
+    Parameters
+    ----------
+    sys_or_compiled : control.StateSpace or compiled model
+    **params
+        Scalar parameter values of a compiled model.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+
+    Raises
+    ------
+    ValueError
+        If the system is not asymptotically stable (max Re(s) >= 0).
+
+    Examples
+    --------
+    ``G = 1/(s + 2)``: one Hankel singular value ``|b c| / (2 a) = 0.25``.
+
+    >>> import control
+    >>> hankel_singular_values(control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]]))
+    array([0.25])
+    """
+    lin = as_linear_system(sys_or_compiled, **params)
+    lin.require_unbatched("hankel_singular_values")
+    A, B, C = lin.A, lin.B, lin.C
+    lam = np.linalg.eigvals(A)
+    if lam.size and np.max(lam.real) >= 0:
+        raise ValueError(
+            "Hankel singular values need an asymptotically stable system; max Re(s) = "
+            f"{np.max(lam.real):.3g} rad/s"
+        )
+    Wc = scipy.linalg.solve_continuous_lyapunov(A, -B @ B.T)
+    Wo = scipy.linalg.solve_continuous_lyapunov(A.T, -C.T @ C)
+    Wc, Wo = 0.5 * (Wc + Wc.T), 0.5 * (Wo + Wo.T)
+    # sqrt(eig(Wc Wo)) via the symmetric product Lc^T Wo Lc (better conditioned)
+    w, U = np.linalg.eigh(Wc)
+    Lc = U * np.sqrt(np.clip(w, 0.0, None))
+    hsv2 = np.linalg.eigvalsh(Lc.T @ Wo @ Lc)
+    return np.sqrt(np.clip(hsv2, 0.0, None))[::-1]

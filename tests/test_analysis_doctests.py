@@ -1,0 +1,30 @@
+"""Run the Examples sections of the symeom.analysis docstrings."""
+
+from __future__ import annotations
+
+import doctest
+import importlib
+
+import pytest
+
+MODULES = [
+    "symeom.analysis._core",
+    "symeom.analysis.modal",
+    "symeom.analysis.frequency",
+    "symeom.analysis.time",
+    "symeom.analysis.road",
+    "symeom.analysis.ride",
+    "symeom.analysis.stability",
+    "symeom.analysis.sweep",
+]
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_docstring_examples(name):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    mod = importlib.import_module(name)
+    res = doctest.testmod(mod, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    assert res.failed == 0
+    assert res.attempted > 0
