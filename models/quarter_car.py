@@ -66,5 +66,6 @@ def quarter_car(symbolic=(), **values) -> System:
                    units="m"))
     s.add(Sensor("sprung_z", (sprung, "ground"), ((0, 0, 0.5), (0, 0, 0))))
     s.add(Sensor("suspension travel", (sprung, unsprung), ((0, 0, 0.5), (0, 0, 0.2))))
-    s.add(Sensor("tyre deflection", (unsprung, "ground"), ((0, 0, 0.2), (0, 0, 0)), actuator="road"))
+    s.add(Sensor("tyre deflection", (unsprung, "ground"), ((0, 0, 0.2), (0, 0, 0)),
+                 actuator="road"))
     return s

@@ -9,6 +9,23 @@ Data flows one way: model (:class:`System` of items) -> :func:`derive` ->
 :class:`Equations` -> :meth:`Equations.compile` -> analysis -> report.
 """
 
+from . import analysis
+from .analysis import (
+    critical_speed,
+    dc_gain,
+    frequency_response,
+    hankel_singular_values,
+    modal_table,
+    mode_shapes,
+    random_road,
+    ride_rms,
+    simulate,
+    stability_margin,
+    sweep,
+    transmission_zeros,
+    weighted_rms_acceleration,
+    wheelbase_filter,
+)
 from .derivation import derive
 from .equations import Equations
 from .errors import (
@@ -51,5 +68,8 @@ __all__ = [
     "NhPoint", "NoDynamicsError", "NonFiniteError", "Parameter", "ParameterError",
     "ParameterSet", "RedundantConstraintError", "RigidPoint", "Sensor", "SingularMassError",
     "Spring", "StaticEquilibriumError", "System", "UnderconstrainedError", "UnknownBodyError",
-    "Wing", "derive", "thesis_a2_derivatives", "weight",
+    "Wing", "analysis", "critical_speed", "dc_gain", "derive", "frequency_response",
+    "hankel_singular_values", "modal_table", "mode_shapes", "random_road", "ride_rms",
+    "simulate", "stability_margin", "sweep", "thesis_a2_derivatives", "transmission_zeros",
+    "weight", "weighted_rms_acceleration", "wheelbase_filter",
 ]

@@ -148,6 +148,7 @@ def derive(
         input_units=[a.item.units for a in asm.actuators],
         output_units=[s.item.units for s in asm.sensors],
         coordinate_units=[_unit_of(c) for c in q_names],
+        speed=_speed_symbol(asm),
         system=system,
     )
     eqs.derivation_seconds = time.perf_counter() - t0
@@ -272,6 +273,14 @@ def _unit_of(coord: str) -> str:
     if suffix in COORDINATE_SUFFIXES:
         return COORDINATE_UNITS[COORDINATE_SUFFIXES.index(suffix)]
     return ""
+
+
+def _speed_symbol(asm: Assembly) -> str | None:
+    """The forward-speed parameter: the one symbol in the bodies' nominal x-velocities."""
+    syms = set()
+    for b in asm.bodies[:-1]:
+        syms |= b.velocity[0].free_symbols
+    return next(iter(syms)).name if len(syms) == 1 else None
 
 
 def _clean(m: sp.Matrix) -> sp.Matrix:

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .linalg import solve_exact
+from .linalg import cancel_matrix, solve_exact
 from .parameters import Parameter
 
 
@@ -74,6 +74,7 @@ class Equations:
     output_units: list[str] = field(default_factory=list)
     derivation_seconds: float = float("nan")
     coordinate_units: list[str] = field(default_factory=list)
+    speed: str | None = None
     system: object = field(default=None, repr=False, compare=False)
 
     # ------------------------------------------------------------------ shape
@@ -188,8 +189,7 @@ class Equations:
         # y = Cq q + Cv v + Ca v' + D u, with v = x2 + MG u and v' = -MK q - MC v + MF u
         Cx = sp.Matrix.hstack(self.Cq - self.Ca * MK, self.Cv - self.Ca * MC)
         D = self.D + (self.Cv - self.Ca * MC) * MG + self.Ca * MF
-        simp = _simplify_matrix
-        return simp(A), simp(B), simp(Cx), simp(D)
+        return cancel_matrix(A), cancel_matrix(B), cancel_matrix(Cx), cancel_matrix(D)
 
     # ---------------------------------------------------------- evaluation
     def subs(self, values: dict) -> Equations:
@@ -209,10 +209,37 @@ class Equations:
         return {p.symbol: p.default for p in self.parameters}
 
     def compile(self, backend: str = "numpy"):
-        """Compile into a fast numeric model; see :mod:`symeom.compiled`."""
+        """Compile into a fast numeric model (:class:`symeom.compiled.CompiledModel`).
+
+        Parameters default to the numbers the model was built with; when the
+        matrices are polynomial in the forward speed (``self.speed``), a speed
+        sweep is evaluated as a sum of precomputed coefficient matrices.
+
+        Examples
+        --------
+        >>> import symeom
+        >>> from models.half_car import half_car
+        >>> num = symeom.derive(half_car()).compile()
+        >>> num.eigenvalues(u=50.0).shape
+        (8,)
+        """
         from .compiled import compile_equations
 
-        return compile_equations(self, backend=backend)
+        return compile_equations(self, backend=backend, speed=self.speed or "u")
+
+    def speed_polynomial(self, speed: str | None = None):
+        """Coefficient matrices of each matrix as a Laurent polynomial in the speed.
+
+        Returns
+        -------
+        dict or None
+            ``{matrix name: {power: sympy.Matrix}}`` (speed-free coefficients),
+            or ``None`` where some entry is not a Laurent polynomial in the speed;
+            e.g. the Whipple bicycle gives ``C = {1: C1}``, ``K = {0: K0, 2: K2}``.
+        """
+        from .compiled import speed_polynomial
+
+        return speed_polynomial(self, speed or self.speed or "u")
 
     # ---------------------------------------------------------- printing
     def latex(self, which: tuple[str, ...] = ("M", "C", "K", "F", "G")) -> str:
@@ -231,14 +258,15 @@ class Equations:
 
     def _repr_latex_(self) -> str:
         if self.is_holonomic:
-            head = r"\mathbf{M}\ddot{\mathbf{q}} + \mathbf{C}\dot{\mathbf{q}} + \mathbf{K}\mathbf{q}"
-            head += r" = \mathbf{F}\mathbf{u} + \mathbf{G}\dot{\mathbf{u}}"
+            head = r"\mathbf{M}\ddot{\mathbf{q}} + \mathbf{C}\dot{\mathbf{q}}"
+            head += r" + \mathbf{K}\mathbf{q} = \mathbf{F}\mathbf{u} + \mathbf{G}\dot{\mathbf{u}}"
         else:
             head = r"\dot{\mathbf{q}} = \mathbf{R}\mathbf{q} + \mathbf{S}\mathbf{v},\ "
             head += r"\mathbf{M}\dot{\mathbf{v}} + \mathbf{C}\mathbf{v} + \mathbf{K}\mathbf{q}"
             head += r" = \mathbf{F}\mathbf{u} + \mathbf{G}\dot{\mathbf{u}}"
-        which = ("M", "C", "K", "F", "G") if self.is_holonomic else (
-            "R", "S", "M", "C", "K", "F", "G")
+        which = ("M", "C", "K", "F", "G")
+        if not self.is_holonomic:
+            which = ("R", "S") + which
         return "$$" + head + r"\\" + self.latex(which) + "$$"
 
     def to_markdown(self) -> str:
@@ -268,7 +296,3 @@ def _latex_name(name: str) -> str:
     base, _, rest = name.partition("_")
     sep = r"\,"
     return base + "_{" + rest.replace("_", sep) + "}" if rest else base
-
-
-def _simplify_matrix(m: sp.Matrix) -> sp.Matrix:
-    return m.applyfunc(lambda e: sp.factor_terms(sp.cancel(e)) if e.free_symbols else e)

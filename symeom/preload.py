@@ -142,8 +142,13 @@ def solve_preload(asm: Assembly, J: sp.Matrix, el: ElasticRows) -> Preload:
     for i in known_rows:
         lam_e[i] = el.known[i]
     nc = J.shape[0]
-    if A.shape[1] == 0 or (f.is_zero_matrix and all(v == 0 for v in el.known.values())):
+    if rhs.applyfunc(sp.simplify).is_zero_matrix:
         return Preload(sp.zeros(nc, 1), lam_e, True)
+    if A.shape[1] == 0:
+        bad = [asm.coordinate_names[i] for i in range(d) if sp.simplify(rhs[i]) != 0]
+        raise StaticEquilibriumError(
+            None, "the static loads are not in equilibrium in the reference configuration: "
+                  f"unbalanced along {', '.join(bad)} (nothing holds the system there)")
     syms = A.free_symbols | rhs.free_symbols
     point = numeric_point(syms)
     An = to_numeric(A, point)

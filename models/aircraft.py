@@ -1,0 +1,53 @@
+"""A rigid aircraft in straight and level flight (thesis section 3.2.2, eqs. 3.40-3.42).
+
+One free rigid body at ``U0`` with one wing at its centre of mass; its lift
+trims the weight (a follower load ``m g``), and the wing's 18 stability
+derivatives are symbols ``CXu ... Cnr`` by default.  In the body-frame
+velocities ``w = p' + V p`` the linear equations are eq. 3.40: the ``g``
+terms come from the weight's load stiffness, the ``U0`` terms from the
+kinematics and the centripetal momentum.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from symeom import Body, Parameter, ParameterSet, System, Wing, weight
+from symeom.items.wing import DERIVATIVE_NAMES
+
+PARAMETERS = (
+    Parameter("U0", 50.0, "m/s", "airspeed"),
+    Parameter("m", 1000.0, "kg", "mass"),
+    Parameter("Ixx", 1000.0, "kg m^2", "roll inertia"),
+    Parameter("Iyy", 3000.0, "kg m^2", "pitch inertia"),
+    Parameter("Izz", 3500.0, "kg m^2", "yaw inertia"),
+    Parameter("span", 10.0, "m", "wing span"),
+    Parameter("chord", 1.5, "m", "mean chord"),
+    Parameter("rho", 1.23, "kg/m^3", "air density"),
+    Parameter("g", 9.81, "m/s^2", "gravity"),
+)
+
+
+def aircraft(symbolic=("U0",), derivatives=None, **values) -> System:
+    """Build the rigid aircraft.
+
+    Parameters
+    ----------
+    symbolic : iterable of str or "all", default ("U0",)
+    derivatives : dict, optional
+        Stability derivatives; default: every one a SymPy symbol of its name.
+    **values
+        ``U0`` [m/s], ``m`` [kg], ``Ixx``, ``Iyy``, ``Izz`` [kg m^2], ``span``,
+        ``chord`` [m], ``rho`` [kg/m^3], ``g`` [m/s^2].
+    """
+    p = ParameterSet(PARAMETERS, symbolic, values, "aircraft")
+    if derivatives is None:
+        derivatives = {n: sp.Symbol(n, real=True) for n in DERIVATIVE_NAMES}
+    s = System("aircraft", p.parameters())
+    body = s.add(Body("aircraft", mass=p["m"], inertia=(p["Ixx"], p["Iyy"], p["Izz"]),
+                      location=(0, 0, 0), velocity=(p["U0"], 0, 0)))
+    s.add(weight(body, p["g"]))
+    qS = p["rho"] * p["U0"] ** 2 / 2 * p["span"] * p["chord"]
+    s.add(Wing("wing", body, (0, 0, 0), p["span"], p["chord"], derivatives=derivatives,
+               rho=p["rho"], static={"CZ": p["m"] * p["g"] / qS}))
+    return s
