@@ -14,7 +14,9 @@ is ``(I + m a^2) s^3 + m a u s^2 + k l^2 s + k l u`` (derived in
 thesis values (``I = 0.21 m l^2``) for ``0.3 < a/l < 0.7``.
 
 ``fin=True`` adds a vertical fin (a flat-plate wing whose lift acts
-sideways) at the spring location (thesis section 3.3).
+sideways) at the spring location (thesis section 3.3).  The thesis does not
+give the fin's size; with the default 0.8 m x 0.3 m fin the stable range
+becomes 0.12 < a/l < 0.88, the range the thesis reports.
 """
 
 from __future__ import annotations
@@ -39,8 +41,8 @@ PARAMETERS = (
     Parameter("k", 1.5, "N/m", "lateral spring stiffness"),
     Parameter("l", 1.0, "m", "tyre to spring distance"),
     Parameter("a", 0.5, "m", "tyre to mass centre distance"),
-    Parameter("fin_span", 0.3, "m", "fin span (height)"),
-    Parameter("fin_chord", 0.1, "m", "fin chord"),
+    Parameter("fin_span", 0.8, "m", "fin span (height)"),
+    Parameter("fin_chord", 0.3, "m", "fin chord"),
     Parameter("rho", 1.23, "kg/m^3", "air density"),
 )
 
