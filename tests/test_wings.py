@@ -74,7 +74,10 @@ def test_aircraft_is_eq_3_40():
     assert (A_pw - A2).applyfunc(sp.simplify).is_zero_matrix
 
 
-def stable_range(fin: bool, grid=np.linspace(0.02, 0.98, 97)) -> tuple[float, float]:
+GRID = np.linspace(0.02, 0.98, 97)
+
+
+def stable_range(fin: bool, grid=GRID) -> tuple[float, float]:
     eqs = symeom.derive(shimmy(symbolic=("a",), fin=fin))
     stable = []
     for x in grid:
