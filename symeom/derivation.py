@@ -151,8 +151,19 @@ def derive(
         speed=_speed_symbol(asm),
         system=system,
     )
+    eqs.preloads = _item_preloads(J_owners, el, pre)
     eqs.derivation_seconds = time.perf_counter() - t0
     return eqs
+
+
+def _item_preloads(J_owners, el, pre) -> dict[str, sp.Matrix]:
+    """Static force of each constraint and flexible item, in its own rows (EoM's preload)."""
+    out = {}
+    for con, r0, n in J_owners:
+        out[con.name] = pre.constraint_forces[r0 : r0 + n, :]
+    for con, r0, n in el.owners:
+        out[con.name] = pre.elastic_forces[r0 : r0 + n, :]
+    return out
 
 
 def _newton_euler(asm: Assembly, el, Kt: sp.Matrix, convention: str):

@@ -50,6 +50,15 @@ class Equations:
         Output matrices (ny x nq, ny x nv, ny x nv, ny x nu).
     parameters : list of Parameter
         The free symbols with their default values and units.
+    speed : str or None
+        Name of the forward-speed parameter (the symbol in the bodies' nominal
+        velocities), used by :meth:`compile` and :meth:`speed_polynomial`.
+    preloads : dict of str to sympy.Matrix
+        Static force of every constraint and flexible item at the reference
+        configuration, one entry per constrained/elastic direction (forces then
+        moments, EoM's order; lines: tension positive) [N, N m].
+    derivation_seconds : float
+        Wall time of :func:`symeom.derive` [s].
     """
 
     name: str
@@ -75,6 +84,7 @@ class Equations:
     derivation_seconds: float = float("nan")
     coordinate_units: list[str] = field(default_factory=list)
     speed: str | None = None
+    preloads: dict = field(default_factory=dict, repr=False)
     system: object = field(default=None, repr=False, compare=False)
 
     # ------------------------------------------------------------------ shape
