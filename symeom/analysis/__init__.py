@@ -18,6 +18,7 @@ stability   stability margin and critical speed
 sweep       eigenvalue sweeps over parameter grids with mode tracking (optional dask)
 """
 
+from .boundaries import StabilityBoundaries, stability_boundaries
 from .frequency import (
     FrequencyResponse,
     default_frequency_grid_hz,
@@ -52,6 +53,8 @@ from .sweep import SweepResult, sweep, track_eigenvalues
 from .time import delayed_input, discretize, impulse, simulate, step
 
 __all__ = [
+    "StabilityBoundaries",
+    "stability_boundaries",
     "CriticalSpeed",
     "FrequencyResponse",
     "ISO2631_PARAMETERS",

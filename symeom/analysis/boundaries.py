@@ -1,0 +1,160 @@
+"""Exact stability boundaries in the forward speed, from the symbolic equations.
+
+Where the matrices are polynomial in the speed ``u`` (and ``1/u``), the
+characteristic polynomial ``p(s) = det(M s^2 + C s + K)`` has coefficients
+``a_k(u)`` polynomial in ``u`` after clearing powers of ``1/u``.  A root crosses
+the imaginary axis either
+
+* through ``s = 0`` (divergence): ``a_0(u) = 0``, i.e. ``det K(u) = 0``; or
+* as a complex pair ``s = +/- j w`` (flutter-like): the Hurwitz determinant
+  ``H_{n-1}(u)`` of ``p`` vanishes (Routh-Hurwitz: with all ``a_k > 0`` the
+  polynomial is stable iff all Hurwitz minors are positive, and a pair
+  crosses exactly where the last one but one changes sign).
+
+Both are polynomials in ``u`` alone once the other parameters have numbers;
+their positive real roots are the candidate critical speeds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import sympy as sp
+from sympy.polys.matrices import DomainMatrix
+
+__all__ = ["StabilityBoundaries", "stability_boundaries"]
+
+
+@dataclass
+class StabilityBoundaries:
+    """Exact boundaries of :func:`stability_boundaries`.
+
+    Attributes
+    ----------
+    speed : sympy.Symbol
+        The speed symbol.
+    characteristic : sympy.Poly
+        ``p(s)`` with coefficients polynomial in the speed.
+    divergence : sympy.Expr
+        ``a_0(u)`` (proportional to ``det K(u)``): zero where a real root passes ``s = 0``.
+    hurwitz : sympy.Expr
+        ``H_{n-1}(u)``: zero where a complex pair crosses the imaginary axis.
+    divergence_speeds_m_s, flutter_speeds_m_s : list of float
+        Positive real roots of each [m/s], ascending.
+    critical_speed_m_s : float
+        Smallest root at which the system is unstable just above it (NaN if none).
+    kind : str
+        ``"divergence"`` or ``"flutter"`` for that root.
+    """
+
+    speed: sp.Symbol
+    characteristic: sp.Poly
+    divergence: sp.Expr
+    hurwitz: sp.Expr
+    divergence_speeds_m_s: list[float] = field(default_factory=list)
+    flutter_speeds_m_s: list[float] = field(default_factory=list)
+    critical_speed_m_s: float = float("nan")
+    kind: str = ""
+
+
+def _hurwitz_det(coeffs: list, order: int) -> sp.Expr:
+    """Determinant of the leading ``order`` x ``order`` Hurwitz minor of a_n s^n + ... + a_0.
+
+    ``coeffs`` are ``[a_n, ..., a_0]``.  Entry (i, j) of the Hurwitz matrix is
+    ``a_{n - (2 j - i)}`` (1-based), zero outside ``0..n``.
+    """
+    n = len(coeffs) - 1
+    rows = []
+    for i in range(1, order + 1):
+        row = []
+        for j in range(1, order + 1):
+            k = 2 * j - i  # index into [a_n, ..., a_0]
+            row.append(coeffs[k] if 0 <= k <= n else sp.Integer(0))
+        rows.append(row)
+    dm = DomainMatrix.from_Matrix(sp.Matrix(rows))
+    return dm.domain.to_sympy(dm.det())
+
+
+def _positive_roots(expr, u) -> list[float]:
+    expr = sp.expand(expr)
+    if expr == 0 or not expr.has(u):
+        return []
+    poly = sp.Poly(expr, u)
+    poly = sp.Poly([sp.N(c, 40) for c in poly.all_coeffs()], u)
+    roots = poly.nroots(n=30, maxsteps=500)
+    out = sorted(float(sp.re(r)) for r in roots
+                 if abs(sp.im(r)) < 1e-9 * max(1.0, abs(r)) and sp.re(r) > 0)
+    return out
+
+
+def stability_boundaries(eqs, speed: str | None = None, values: dict | None = None,
+                         check: bool = True) -> StabilityBoundaries:
+    """Divergence and flutter boundaries in the speed, exactly (SymPy).
+
+    Parameters
+    ----------
+    eqs : Equations
+        Holonomic equations (``M, C, K`` square), polynomial in the speed and its inverse.
+    speed : str, optional
+        Speed parameter (default ``eqs.speed``).
+    values : dict, optional
+        Numbers for the other symbols (names or symbols); default: the
+        parameters' defaults.
+    check : bool, default True
+        Find which root is the critical speed by evaluating the eigenvalues
+        just below and above each root.
+
+    Returns
+    -------
+    StabilityBoundaries
+
+    Examples
+    --------
+    >>> import symeom
+    >>> from models.half_car_wings import half_car_wings
+    >>> eqs = symeom.derive(half_car_wings(preset="C"), convention="eom")
+    >>> b = symeom.analysis.stability_boundaries(eqs)
+    >>> round(b.critical_speed_m_s, 3), b.kind
+    (50.122, 'divergence')
+    """
+    if not eqs.is_holonomic:
+        raise ValueError("stability_boundaries needs a holonomic system (square M, C, K)")
+    name = speed or eqs.speed or "u"
+    u = sp.Symbol(name, real=True)
+    subs = {p.symbol: sp.nsimplify(p.default, rational=True)
+            for p in eqs.parameters if p.name != name}
+    for k, v in (values or {}).items():
+        sym = k if isinstance(k, sp.Symbol) else sp.Symbol(str(k), real=True)
+        subs[sym] = sp.nsimplify(v, rational=True)
+    s = sp.Symbol("s")
+    mats = [m.xreplace(subs) for m in (eqs.M, eqs.C, eqs.K)]
+    free = set().union(*(m.free_symbols for m in mats)) - {u}
+    if free:
+        raise ValueError(f"give values for {sorted(x.name for x in free)}")
+    pencil = mats[0] * s**2 + mats[1] * s + mats[2]
+    n = pencil.shape[0]
+    num, _ = sp.fraction(sp.together(pencil.det(method="berkowitz")))
+    p = sp.Poly(sp.expand(num), s)
+    coeffs = [sp.expand(c) for c in p.all_coeffs()]
+    if coeffs[0].could_extract_minus_sign():
+        coeffs = [-c for c in coeffs]
+    a0 = coeffs[-1]
+    order = 2 * n - 1
+    hurwitz = sp.expand(_hurwitz_det(coeffs, order)) if order >= 1 else sp.Integer(1)
+    div = _positive_roots(a0, u)
+    flut = _positive_roots(hurwitz, u)
+    result = StabilityBoundaries(u, sp.Poly(sum(c * s**k for k, c in enumerate(reversed(coeffs))),
+                                            s), a0, hurwitz, div, flut)
+    if check:
+        from ..compiled import compile_equations
+
+        num_model = compile_equations(eqs, speed=name)
+        fixed = {k.name: float(v) for k, v in subs.items()}
+        cands = sorted([(r, "divergence") for r in div] + [(r, "flutter") for r in flut])
+        for r, kind in cands:
+            hi = num_model.eigenvalues(**{**fixed, name: r * (1 + 1e-6) + 1e-9})
+            if np.max(hi.real) > 0:
+                result.critical_speed_m_s, result.kind = r, kind
+                break
+    return result
