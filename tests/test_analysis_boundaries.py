@@ -46,3 +46,23 @@ def test_half_car_wings_exact_boundary_equals_numeric_search(convention):
     detK = sp.lambdify(u, K.det())
     assert abs(detK(exact.critical_speed_m_s)) < 1e-6 * abs(detK(1.0))
     assert np.isfinite(exact.critical_speed_m_s)
+
+
+def test_maximum_safe_speed_falls_as_wing_sensitivity_rises():
+    """Thesis 6.1: "for any choice of wing sensitivity a maximum safe speed exists; as
+    wing sensitivity increased, the maximum safe speed decreased" (both conventions).
+
+    Sensitivity l_BC / (l_AB l_DE) = (0.046 - voff) / 0.01 rad/m with hoff = 0.1.
+    Each critical speed is checked to be a divergence, i.e. a root of det K(u).
+    """
+    voff = np.linspace(0.0, 0.04, 5)
+    for convention in ("eom", "consistent"):
+        eqs = symeom.derive(half_car_wings(preset="C", symbolic=("u", "voff_f", "voff_r")),
+                            convention=convention)
+        curve = symeom.analysis.critical_speed_curve(eqs.compile(), voff_f=voff, voff_r=voff)
+        assert np.all(np.isfinite(curve.speed_m_s))
+        assert np.all(np.diff(curve.speed_m_s) > 0)  # less sensitive -> safer
+        num = eqs.compile()
+        for v, uc in zip(voff, curve.speed_m_s, strict=True):
+            d0 = np.linalg.det(num.matrices(u=1.0, voff_f=v, voff_r=v).K)
+            assert abs(np.linalg.det(num.matrices(u=uc, voff_f=v, voff_r=v).K)) < 1e-6 * abs(d0)

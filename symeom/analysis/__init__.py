@@ -18,7 +18,12 @@ stability   stability margin and critical speed
 sweep       eigenvalue sweeps over parameter grids with mode tracking (optional dask)
 """
 
-from .boundaries import StabilityBoundaries, stability_boundaries
+from .boundaries import (
+    CriticalSpeedCurve,
+    StabilityBoundaries,
+    critical_speed_curve,
+    stability_boundaries,
+)
 from .frequency import (
     FrequencyResponse,
     default_frequency_grid_hz,
@@ -53,6 +58,8 @@ from .sweep import SweepResult, sweep, track_eigenvalues
 from .time import delayed_input, discretize, impulse, simulate, step
 
 __all__ = [
+    "CriticalSpeedCurve",
+    "critical_speed_curve",
     "StabilityBoundaries",
     "stability_boundaries",
     "CriticalSpeed",

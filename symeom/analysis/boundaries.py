@@ -23,7 +23,9 @@ import numpy as np
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
-__all__ = ["StabilityBoundaries", "stability_boundaries"]
+__all__ = [
+    "CriticalSpeedCurve", "StabilityBoundaries", "critical_speed_curve", "stability_boundaries",
+]
 
 
 @dataclass
@@ -77,15 +79,18 @@ def _hurwitz_det(coeffs: list, order: int) -> sp.Expr:
 
 
 def _positive_roots(expr, u) -> list[float]:
-    expr = sp.expand(expr)
-    if expr == 0 or not expr.has(u):
+    """Positive real roots of a polynomial in ``u`` by exact isolation (QQ[u]), to 1e-12."""
+    if expr == 0 or not sp.sympify(expr).has(u):
         return []
-    poly = sp.Poly(expr, u)
-    poly = sp.Poly([sp.N(c, 40) for c in poly.all_coeffs()], u)
-    roots = poly.nroots(n=30, maxsteps=500)
-    out = sorted(float(sp.re(r)) for r in roots
-                 if abs(sp.im(r)) < 1e-9 * max(1.0, abs(r)) and sp.re(r) > 0)
-    return out
+    poly = sp.Poly(expr, u, domain=sp.QQ)
+    sqf = sp.Poly(sp.quo(poly, sp.gcd(poly, poly.diff(u))), u, domain=sp.QQ)
+    out = []
+    for (a, b), _ in sqf.intervals(inf=0):
+        if b <= 0:
+            continue
+        a, b = sqf.refine_root(a, b, eps=sp.Rational(1, 10**12))
+        out.append(float((a + b) / 2))
+    return sorted(x for x in out if x > 0)
 
 
 def stability_boundaries(eqs, speed: str | None = None, values: dict | None = None,
@@ -100,7 +105,8 @@ def stability_boundaries(eqs, speed: str | None = None, values: dict | None = No
         Speed parameter (default ``eqs.speed``).
     values : dict, optional
         Numbers for the other symbols (names or symbols); default: the
-        parameters' defaults.
+        parameters' defaults.  Numbers are made exact rationals (and pi a
+        30-digit rational), so the polynomials are exact in ``QQ[u]``.
     check : bool, default True
         Find which root is the critical speed by evaluating the eigenvalues
         just below and above each root.
@@ -128,7 +134,9 @@ def stability_boundaries(eqs, speed: str | None = None, values: dict | None = No
         sym = k if isinstance(k, sp.Symbol) else sp.Symbol(str(k), real=True)
         subs[sym] = sp.nsimplify(v, rational=True)
     s = sp.Symbol("s")
-    mats = [m.xreplace(subs) for m in (eqs.M, eqs.C, eqs.K)]
+    # pi (from lift slopes 2 pi) as a 30-digit rational keeps the algebra in QQ[u]
+    pi_q = sp.Rational(str(sp.N(sp.pi, 32)))
+    mats = [m.xreplace(subs).xreplace({sp.pi: pi_q}) for m in (eqs.M, eqs.C, eqs.K)]
     free = set().union(*(m.free_symbols for m in mats)) - {u}
     if free:
         raise ValueError(f"give values for {sorted(x.name for x in free)}")
@@ -141,7 +149,7 @@ def stability_boundaries(eqs, speed: str | None = None, values: dict | None = No
         coeffs = [-c for c in coeffs]
     a0 = coeffs[-1]
     order = 2 * n - 1
-    hurwitz = sp.expand(_hurwitz_det(coeffs, order)) if order >= 1 else sp.Integer(1)
+    hurwitz = _hurwitz_det(coeffs, order) if order >= 1 else sp.Integer(1)
     div = _positive_roots(a0, u)
     flut = _positive_roots(hurwitz, u)
     result = StabilityBoundaries(u, sp.Poly(sum(c * s**k for k, c in enumerate(reversed(coeffs))),
@@ -158,3 +166,79 @@ def stability_boundaries(eqs, speed: str | None = None, values: dict | None = No
                 result.critical_speed_m_s, result.kind = r, kind
                 break
     return result
+
+
+@dataclass
+class CriticalSpeedCurve:
+    """Critical speed along a path of parameter values (see :func:`critical_speed_curve`).
+
+    Attributes
+    ----------
+    values : dict of str to ndarray
+        The parameter values along the path.
+    speed_m_s : ndarray
+        Critical speed at each point [m/s] (NaN where stable over the range).
+    kind : list of str
+        ``"divergence"`` / ``"flutter"`` / ``""`` per point.
+    """
+
+    values: dict
+    speed_m_s: np.ndarray
+    kind: list
+
+    def plot(self, x: str | None = None, ax=None):
+        """Critical speed against one parameter; returns ``(fig, ax, lines)``."""
+        import matplotlib.pyplot as plt
+
+        x = x or next(iter(self.values))
+        if ax is None:
+            fig, ax = plt.subplots()
+        else:
+            fig = ax.figure
+        lines = ax.plot(self.values[x], self.speed_m_s, marker="o")
+        ax.set_xlabel(x)
+        ax.set_ylabel("critical speed [m/s]")
+        ax.grid(True)
+        return fig, ax, lines
+
+
+def critical_speed_curve(compiled, speed: str = "u", low: float = 1.0, high: float = 300.0,
+                         **path) -> CriticalSpeedCurve:
+    """Maximum safe (critical) speed along a path of parameter values.
+
+    Parameters
+    ----------
+    compiled : CompiledModel
+    speed : str, default "u"
+    low, high : float
+        Speed range searched [m/s].
+    **path
+        Parameter values: 1-D arrays of one common length (the path), or scalars.
+
+    Returns
+    -------
+    CriticalSpeedCurve
+
+    Examples
+    --------
+    >>> import numpy as np, symeom
+    >>> from models.half_car_wings import half_car_wings
+    >>> eqs = symeom.derive(half_car_wings(preset="C", symbolic=("u", "voff_f", "voff_r")))
+    >>> v = np.array([0.0, 0.02])
+    >>> curve = symeom.analysis.critical_speed_curve(eqs.compile(), voff_f=v, voff_r=v)
+    >>> bool(curve.speed_m_s[1] > curve.speed_m_s[0])
+    True
+    """
+    from .stability import critical_speed
+
+    arrays = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in path.items()}
+    n = max(a.size for a in arrays.values())
+    arrays = {k: np.broadcast_to(a, (n,)) for k, a in arrays.items()}
+    speeds = np.full(n, np.nan)
+    kinds = []
+    for i in range(n):
+        c = critical_speed(compiled, speed=speed, low=low, high=high,
+                           **{k: float(a[i]) for k, a in arrays.items()})
+        speeds[i] = c.speed_m_s if c.found else np.nan
+        kinds.append(c.kind)
+    return CriticalSpeedCurve(arrays, speeds, kinds)
