@@ -162,8 +162,9 @@ def _simulate_lin(
 def simulate(
     sys_or_compiled: Any,
     t: Any,
-    u: Any = 0.0,
+    U: Any = 0.0,
     x0: Any = None,
+    /,
     *,
     inputs: Sequence[str | int] | None = None,
     method: str = "foh",
@@ -177,14 +178,15 @@ def simulate(
     sys_or_compiled : control.StateSpace or compiled model
     t : array_like, shape (nt,)
         Uniformly spaced times [s].
-    u : array_like or callable
+    U : array_like or callable
         Input samples, shape ``(nu, nt)`` (or ``(nt,)`` for one input, a scalar or an
-        ``(nu,)`` constant), or a callable ``u(t) -> such an array``.  Units of the model's
-        inputs.
+        ``(nu,)`` constant), or a callable ``U(t) -> such an array``.  Units of the model's
+        inputs.  Positional only (with ``t``, ``x0``), so that a model parameter named
+        ``u`` (the forward speed) can be passed as a keyword.
     x0 : array_like, optional
         Initial state (default zero).
     inputs : list of str or int, optional
-        The inputs that ``u`` feeds (in that order); the others are zero.  Default: all.
+        The inputs that ``U`` feeds (in that order); the others are zero.  Default: all.
     method : {"foh", "zoh"}
         Input hold between samples: ``"foh"`` (linear interpolation, matches
         :func:`control.forced_response`) or ``"zoh"`` (piecewise constant).
@@ -214,7 +216,7 @@ def simulate(
     t = np.asarray(t, dtype=float).ravel()
     m = lin.B.shape[1]
     iu = resolve_indices(inputs, lin.inputs, "input")
-    Usel = _input_array(u, t, len(iu))
+    Usel = _input_array(U, t, len(iu))
     U = np.zeros((m, t.size))
     U[iu, :] = Usel
     n = lin.A.shape[0]
