@@ -130,15 +130,16 @@ def _bshape(*arrays):
     return np.broadcast_shapes(*(np.shape(a) for a in arrays))
 
 
+def _fit(b, batch):
+    """``b`` broadcast to the batch shape (no copy, and no call when it already fits)."""
+    return b if b.shape[:-2] == batch else np.broadcast_to(b, batch + b.shape[-2:])
+
+
 def _block(rows):
     """Assemble a block matrix from rows of ``(..., r, c)`` blocks with broadcasting."""
     batch = np.broadcast_shapes(*(b.shape[:-2] for row in rows for b in row))
     return np.concatenate(
-        [
-            np.concatenate([np.broadcast_to(b, batch + b.shape[-2:]) for b in row], axis=-1)
-            for row in rows
-        ],
-        axis=-2,
+        [np.concatenate([_fit(b, batch) for b in row], axis=-1) for row in rows], axis=-2
     )
 
 
@@ -366,7 +367,7 @@ class NumericModel:
         batch = np.broadcast_shapes(M.shape[:-2], *(r.shape[:-2] for r in rhs))
         if nv == 0:
             return [np.zeros(batch + (0, w)) for w in widths]
-        B = np.concatenate([np.broadcast_to(r, batch + r.shape[-2:]) for r in rhs], axis=-1)
+        B = np.concatenate([_fit(r, batch) for r in rhs], axis=-1)
         k = B.shape[-1]
         try:
             with np.errstate(all="ignore"):
@@ -375,7 +376,7 @@ class NumericModel:
                     flat = np.moveaxis(B, -2, 0).reshape(nv, -1)
                     X = np.moveaxis(np.linalg.solve(M, flat).reshape((nv,) + batch + (k,)), 0, -2)
                 else:
-                    X = np.linalg.solve(np.broadcast_to(M, batch + M.shape[-2:]), B)
+                    X = np.linalg.solve(_fit(M, batch), B)
             singular = not np.isfinite(X).all()
         except np.linalg.LinAlgError:
             singular = True

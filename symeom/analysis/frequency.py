@@ -74,14 +74,23 @@ def evaluate_transfer(
         raise ValueError("method must be 'auto', 'modal' or 'solve'")
     if method in ("auto", "modal"):
         lam, V = np.linalg.eig(A)
-        cond = np.linalg.cond(V)
-        ok = np.all(np.isfinite(cond)) and np.all(cond <= MODAL_COND_MAX)
+        # eig's columns have unit norm, so cond(V) <= n^(n/2) / |det V| (Hadamard): a cheap
+        # sufficient test; the SVD-based condition number only where it is inconclusive.
+        det = np.abs(np.linalg.det(V))
+        with np.errstate(divide="ignore"):
+            bound = n ** (n / 2) / det
+        ok = bool(np.all(bound <= MODAL_COND_MAX))
+        if not ok:
+            cond = np.linalg.cond(V)
+            ok = bool(np.all(np.isfinite(cond)) and np.all(cond <= MODAL_COND_MAX))
         if method == "modal" or ok:
             CV = C @ V  # S + (p, n)
             WB = np.linalg.solve(V, B.astype(complex))  # S + (n, m)
-            R = np.einsum("...ik,...kj->...ikj", CV, WB)  # S + (p, n, m)
-            H = 1.0 / (s[..., None, :] - lam[..., :, None])  # S + (n, nf)
-            G = np.einsum("...ikj,...kf->...ijf", R, H)
+            p, m = CV.shape[-2], WB.shape[-1]
+            # residues R[i, j, k] = CV[i, k] WB[k, j], flattened to (p m, n) for one matmul
+            R = (CV[..., :, None, :] * np.swapaxes(WB, -1, -2)[..., None, :, :])
+            H = 1.0 / (s - lam[..., :, None])  # S + (n, nf)
+            G = (R.reshape(batch + (p * m, n)) @ H).reshape(batch + (p, m, s.size))
             return G + D[..., None]
     # batched solve, in chunks of frequencies to bound memory
     out = np.empty(batch + (C.shape[-2], B.shape[-1], s.size), dtype=complex)

@@ -72,14 +72,21 @@ def discretize(
 
 def _recursion(
     Ad: np.ndarray,
-    F: np.ndarray,
+    B0: np.ndarray,
+    B1: np.ndarray,
+    U: np.ndarray,
     x0: np.ndarray,
     lam_dt: np.ndarray | None,
     V: np.ndarray | None,
 ) -> np.ndarray:
-    """States ``x[0..nt-1]`` of ``x[k+1] = Ad x[k] + F[:, k]`` (F has nt-1 columns)."""
+    """States ``x[0..nt-1]`` of ``x[k+1] = Ad x[k] + B0 u[k] + B1 u[k+1]``.
+
+    In modal coordinates ``z = V^-1 x`` the recursion is one first-order filter
+    per mode; the input matrices are transformed (``V^-1 B``, n x m) rather than
+    the whole input history.
+    """
     n = Ad.shape[0]
-    nt = F.shape[1] + 1
+    nt = U.shape[1]
     X = np.empty((n, nt))
     X[:, 0] = x0
     if nt == 1:
@@ -88,14 +95,16 @@ def _recursion(
         import scipy.signal
 
         mu = np.exp(lam_dt)
-        G = np.linalg.solve(V, F.astype(complex))
-        z0 = np.linalg.solve(V, x0.astype(complex))
-        Z = np.empty((n, nt), dtype=complex)
-        Z[:, 0] = z0
+        W = np.linalg.solve(V, np.hstack([B0, B1, x0[:, None]]).astype(complex))
+        m = B0.shape[1]
+        G = W[:, :m] @ U[:, :-1] + W[:, m : 2 * m] @ U[:, 1:]
+        z0 = W[:, 2 * m]
+        Z = np.empty((n, nt - 1), dtype=complex)
         for i in range(n):
-            Z[i, 1:], _ = scipy.signal.lfilter([1.0], [1.0, -mu[i]], G[i], zi=[mu[i] * z0[i]])
-        X[:, 1:] = np.real(V @ Z[:, 1:])
+            Z[i], _ = scipy.signal.lfilter([1.0], [1.0, -mu[i]], G[i], zi=[mu[i] * z0[i]])
+        X[:, 1:] = np.real(V @ Z)
         return X
+    F = B0 @ U[:, :-1] + B1 @ U[:, 1:]
     for k in range(nt - 1):
         X[:, k + 1] = Ad @ X[:, k] + F[:, k]
     return X
@@ -147,7 +156,6 @@ def _simulate_lin(
         X = x0[:, None].astype(float)
         return X, lin.C @ X + lin.D @ U
     Ad, B0, B1 = discretize(lin.A, lin.B, dt, method)
-    F = B0 @ U[:, :-1] + B1 @ U[:, 1:]
     V = lam_dt = None
     if algorithm not in ("auto", "modal", "direct"):
         raise ValueError("algorithm must be 'auto', 'modal' or 'direct'")
@@ -155,7 +163,7 @@ def _simulate_lin(
         lam, Vm = np.linalg.eig(lin.A)
         if algorithm == "modal" or np.linalg.cond(Vm) <= _MODAL_COND_MAX:
             V, lam_dt = Vm, lam * dt
-    X = _recursion(Ad, F, x0, lam_dt, V)
+    X = _recursion(Ad, B0, B1, U, x0, lam_dt, V)
     return X, lin.C @ X + lin.D @ U
 
 
