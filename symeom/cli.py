@@ -25,12 +25,17 @@ import numpy as np
 from .errors import ModelError
 
 
-class CliError(Exception):
+class CliError(ValueError):
     """A user error on the command line (printed as one line)."""
 
 
 def load_model(spec: str):
-    """The model function for a name in ``models/`` or a path ``file.py[:function]``."""
+    """The object a model spec names (usually the model function).
+
+    ``spec`` is a name in ``models/`` (``half_car_wings``; dashes allowed), a
+    dotted ``package.module[:function]``, or a path ``file.py[:function]``;
+    the function defaults to the module's own name.
+    """
     target, _, func = spec.partition(":")
     if target.endswith(".py") or "/" in target:
         file = Path(target).resolve()
@@ -48,11 +53,16 @@ def load_model(spec: str):
         cwd = str(Path.cwd())
         if cwd not in sys.path:
             sys.path.insert(0, cwd)
-        try:
-            module = importlib.import_module(f"models.{name}")
-        except ModuleNotFoundError:
-            raise CliError(f"unknown model '{spec}' (not in models/ and not a file)") from None
-        func = func or name
+        module = None
+        for candidate in ((name, f"models.{name}") if "." in name else (f"models.{name}",)):
+            try:
+                module = importlib.import_module(candidate)
+                break
+            except ModuleNotFoundError:
+                continue
+        if module is None:
+            raise CliError(f"unknown model '{spec}' (not in models/ and not a file)")
+        func = func or name.rpartition(".")[2]
     try:
         return getattr(module, func)
     except AttributeError:

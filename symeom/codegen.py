@@ -28,11 +28,8 @@ elimination symbols ``_x0, _x1, ...``).
 from __future__ import annotations
 
 import argparse
-import importlib
-import importlib.util
 import inspect
 import keyword
-import sys
 import textwrap
 from collections.abc import Sequence
 from pathlib import Path
@@ -883,23 +880,9 @@ def load_equations(spec: str):
     :class:`~symeom.equations.Equations` is used as is, anything else is
     passed to ``symeom.derive``.
     """
-    target, _, func = spec.partition(":")
-    if target.endswith(".py") or "/" in target:
-        file = Path(target).resolve()
-        root = file.parent.parent if file.parent.name == "models" else file.parent
-        if str(root) not in sys.path:
-            sys.path.insert(0, str(root))
-        mod_spec = importlib.util.spec_from_file_location(file.stem, file)
-        module = importlib.util.module_from_spec(mod_spec)
-        mod_spec.loader.exec_module(module)
-        func = func or file.stem
-    else:
-        try:
-            module = importlib.import_module(target)
-        except ModuleNotFoundError:
-            module = importlib.import_module(f"models.{target}")
-        func = func or target.rpartition(".")[2]
-    obj = getattr(module, func)
+    from .cli import load_model
+
+    obj = load_model(spec)
     result = obj() if callable(obj) else obj
     from .equations import Equations
 

@@ -15,6 +15,19 @@ import sympy as sp
 from ._base import body_name, check_count, pair, scalar, vector3
 
 
+@dataclass(frozen=True, init=False)
+class _PointItem:
+    """Fields shared by the point items (see the module docstring)."""
+
+    name: str
+    bodies: tuple[str, str]
+    location: sp.Matrix
+    forces: int
+    moments: int
+    axis: sp.Matrix | None
+    rolling_axis: sp.Matrix | None
+
+
 def _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis):
     set_ = object.__setattr__
     set_(self, "name", str(name))
@@ -28,7 +41,7 @@ def _point_fields(self, name, bodies, location, forces, moments, axis, rolling_a
 
 
 @dataclass(frozen=True, init=False)
-class RigidPoint:
+class RigidPoint(_PointItem):
     """A rigid point constraint (hinge, slider, ball joint, contact...).
 
     Parameters
@@ -48,40 +61,24 @@ class RigidPoint:
         stiffness.
     """
 
-    name: str
-    bodies: tuple[str, str]
-    location: sp.Matrix
-    forces: int
-    moments: int
-    axis: sp.Matrix | None
-    rolling_axis: sp.Matrix | None
-
     def __init__(self, name, bodies, location, forces, moments, axis=None, rolling_axis=None):
         _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis)
 
 
 @dataclass(frozen=True, init=False)
-class NhPoint:
+class NhPoint(_PointItem):
     """A nonholonomic point constraint: relative *velocity* is zero, not displacement.
 
     Same fields as :class:`RigidPoint` (without ``rolling_axis``).  Typical
     use: a tyre that cannot slip sideways (``forces=1``, ``axis`` lateral).
     """
 
-    name: str
-    bodies: tuple[str, str]
-    location: sp.Matrix
-    forces: int
-    moments: int
-    axis: sp.Matrix | None
-    rolling_axis: sp.Matrix | None
-
     def __init__(self, name, bodies, location, forces, moments, axis=None):
         _point_fields(self, name, bodies, location, forces, moments, axis, None)
 
 
 @dataclass(frozen=True, init=False)
-class FlexPoint:
+class FlexPoint(_PointItem):
     """A point spring-damper with translational and/or rotational stiffness.
 
     Parameters
@@ -102,13 +99,6 @@ class FlexPoint:
     rolling_axis : unit 3-vector, optional
     """
 
-    name: str
-    bodies: tuple[str, str]
-    location: sp.Matrix
-    forces: int
-    moments: int
-    axis: sp.Matrix | None
-    rolling_axis: sp.Matrix | None
     stiffness: tuple
     damping: tuple
     s_mtx: sp.Matrix | None
