@@ -19,13 +19,20 @@ from .derivation import derive
 
 MODELS = (
     "smd", "quarter_car", "bounce_pitch", "yaw_plane", "shimmy", "half_car",
-    "half_car_wings", "smd_wing", "aircraft",
+    "half_car_wings", "smd_wing", "aircraft", "bicycle",
 )
 
 
 def derive_for_codegen(name: str):
-    """Equations of ``models.<name>`` with every parameter symbolic."""
+    """Equations of ``models.<name>`` with every parameter symbolic.
+
+    A model that needs chosen coordinates (the bicycle's lean and steer)
+    provides ``<name>_equations(symbolic=...)``, which is used instead.
+    """
     module = importlib.import_module(f"models.{name}")
+    special = getattr(module, f"{name}_equations", None)
+    if special is not None:
+        return special(symbolic="all")
     return derive(getattr(module, name)(symbolic="all"))
 
 
