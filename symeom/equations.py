@@ -175,13 +175,15 @@ class Equations:
         """``X M^-1`` by an exact solve (no explicit inverse)."""
         return solve_exact(self.M.T, X.T).T
 
-    def state_space(self):
+    def state_space(self, reduce_limit: int = 8):
         """Explicit state space ``x' = A x + B u``, ``y = C x + D u``.
 
         States are ``x = [q, v - M^-1 G u]`` (the second block equals ``v``
         whenever ``G = 0``).  ``M`` is solved exactly, never inverted
-        element-wise; keep this for small systems, and use :meth:`compile`
-        for numbers.
+        element-wise.  With few symbols the entries are reduced to lowest
+        terms; with more than ``reduce_limit`` symbols (e.g. the fully symbolic
+        bicycle) they are left as unreduced nested fractions, since reducing
+        them costs far more than it saves.  Use :meth:`compile` for numbers.
 
         Returns
         -------
@@ -189,7 +191,8 @@ class Equations:
         """
         nq, nv = len(self.coordinates), len(self.speeds)
         rhs = sp.Matrix.hstack(self.K, self.C, self.F, self.G)
-        sol = solve_exact(self.M, rhs)
+        reduce = len(self.M.free_symbols | rhs.free_symbols) <= reduce_limit
+        sol = solve_exact(self.M, rhs) if reduce else self.M.LUsolve(rhs)
         MK = sol[:, :nq]
         MC = sol[:, nq : nq + nv]
         MF = sol[:, nq + nv : nq + nv + len(self.inputs)]
@@ -199,6 +202,8 @@ class Equations:
         # y = Cq q + Cv v + Ca v' + D u, with v = x2 + MG u and v' = -MK q - MC v + MF u
         Cx = sp.Matrix.hstack(self.Cq - self.Ca * MK, self.Cv - self.Ca * MC)
         D = self.D + (self.Cv - self.Ca * MC) * MG + self.Ca * MF
+        if not reduce:
+            return A, B, Cx, D
         return cancel_matrix(A), cancel_matrix(B), cancel_matrix(Cx), cancel_matrix(D)
 
     # ---------------------------------------------------------- evaluation

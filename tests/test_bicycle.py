@@ -281,3 +281,10 @@ def test_fully_symbolic_derivation():
     for got, ref in zip(_lean_steer_matrices(eqs, perturbed), _appendix_a(perturbed),
                         strict=True):
         assert_allclose(got, ref, rtol=1e-10, atol=1e-12 * np.abs(ref).max())
+    # the explicit symbolic state space stays cheap (unreduced fractions) and right:
+    # its non-zero roots at v = 5 are those of the published matrices
+    A, _, _, _ = eqs.state_space()
+    f = sp.lambdify([sp.Symbol(k, real=True) for k in DEFAULTS], A, modules="numpy")
+    ev = np.linalg.eigvals(np.asarray(f(*DEFAULTS.values()), dtype=float))
+    ref = np.linalg.eigvals(_benchmark_state_matrix(DEFAULTS["v"]))
+    _assert_same_roots(ev[np.abs(ev) > 1e-6], ref, 1e-9 * np.abs(ref).max())
