@@ -77,6 +77,8 @@ class LinearSystem:
         outputs: Sequence[str | int] | str | int | None = None,
     ) -> LinearSystem:
         """Return the subsystem with the chosen inputs/outputs (names or indices)."""
+        if inputs is None and outputs is None:
+            return self
         iu = resolve_indices(inputs, self.inputs, "input")
         iy = resolve_indices(outputs, self.outputs, "output")
         return LinearSystem(

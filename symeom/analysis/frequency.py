@@ -60,13 +60,11 @@ def evaluate_transfer(
     >>> complex(evaluate_transfer(A, B, C, D, np.array([0j]))[0, 0, 0])
     (0.5+0j)
     """
-    A = np.asarray(A)
+    A, B, C, D = (np.asarray(X) for X in (A, B, C, D))
     s = np.asarray(s, dtype=complex).ravel()
     batch = np.broadcast_shapes(A.shape[:-2], B.shape[:-2], C.shape[:-2], D.shape[:-2])
-    A = np.broadcast_to(A, batch + A.shape[-2:])
-    B = np.broadcast_to(B, batch + B.shape[-2:])
-    C = np.broadcast_to(C, batch + C.shape[-2:])
-    D = np.broadcast_to(D, batch + D.shape[-2:])
+    if batch:
+        A, B, C, D = (np.broadcast_to(X, batch + X.shape[-2:]) for X in (A, B, C, D))
     n = A.shape[-1]
     if n == 0:
         return np.broadcast_to(D[..., None], D.shape + (s.size,)).astype(complex)
