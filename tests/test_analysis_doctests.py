@@ -1,4 +1,4 @@
-"""Run the Examples sections of the symeom.analysis docstrings."""
+"""Run the Examples sections of the docstrings (analysis, derive, Equations, System)."""
 
 from __future__ import annotations
 
@@ -16,6 +16,10 @@ MODULES = [
     "symeom.analysis.ride",
     "symeom.analysis.stability",
     "symeom.analysis.sweep",
+    "symeom.analysis.boundaries",
+    "symeom.derivation",
+    "symeom.equations",
+    "symeom.system",
 ]
 
 
