@@ -23,7 +23,7 @@ import sympy as sp
 from .assembly import COORDINATE_UNITS, Assembly, assemble, signal_name, velocity_rows
 from .equations import Equations
 from .errors import ModelError
-from .linalg import cancel_matrix, congruence, product
+from .linalg import cancel_matrix, congruence, product, solve_exact
 from .preload import constraint_rows, elastic_rows, solve_preload, tangent_stiffness
 from .reduction import CoordinateSpec, check_independent, check_mass, partition
 from .system import System
@@ -120,7 +120,7 @@ def derive(
         check_independent(A_nh, [(c, i, 1) for i, c in enumerate(_expand(nh_rows))],
                           "nonholonomic constraints")
         S, v_names = partition(A_nh, qdot, list(range(nq)), speeds, what="speed")
-        R = -product(_nh_solve_map(A_nh, S, qdot, v_names), B_nh)
+        R = -product(_nh_solve_map(A_nh, qdot, v_names), B_nh)
         M = congruence(S, Mq)
         MR_C = product(Mq, R) + Cq
         C = product(S.T, MR_C, S)
@@ -170,7 +170,7 @@ def _newton_euler(asm: Assembly, el, Kt: sp.Matrix, convention: str):
     """Stiffness, damping and mass in the 6-per-body coordinates (ground dropped)."""
     H = el.H
     if H.shape[0]:
-        Hv = sp.Matrix.vstack(*[_rows_velocity(asm, con, n, convention) for con, _, n in el.owners])
+        Hv = sp.Matrix.vstack(*[_rows_velocity(asm, con, convention) for con, _, _ in el.owners])
         Ht = H.T
         K_el = product(Ht, el.S, H)
         D_el = product(Ht, el.D, H)
@@ -189,7 +189,7 @@ def _newton_euler(asm: Assembly, el, Kt: sp.Matrix, convention: str):
     return drop(K6), drop(C6), drop(mass)
 
 
-def _rows_velocity(asm: Assembly, con, n: int, convention: str) -> sp.Matrix:
+def _rows_velocity(asm: Assembly, con, convention: str) -> sp.Matrix:
     for c, rows, _, _ in asm.beams:
         if c is con:
             return rows * asm.velocity if convention == "eom" else sp.zeros(*rows.shape)
@@ -238,10 +238,8 @@ def _outputs(asm: Assembly, T, R, S, convention: str):
     return Cq, Cv, Ca, D
 
 
-def _nh_solve_map(A_nh, S, qdot, v_names):
+def _nh_solve_map(A_nh, qdot, v_names):
     """X with q' = X [-B q; v]: the first block of [A; C_v]^-1 (so R = -X_1 B)."""
-    from .linalg import solve_exact
-
     nq = len(qdot)
     sel = sp.zeros(len(v_names), nq)
     # S has unit rows for chosen speeds when they are plain coordinates' rates
