@@ -2,7 +2,7 @@
 
 Derivations timed (wall clock, build + derivation + state matrix):
 
-* ``symeom, v``: :func:`models.bicycle.bicycle_equations` symbolic in the speed
+* ``symeom, v``: :func:`symeom.models.bicycle.bicycle_equations` symbolic in the speed
   only, state matrix from ``Equations.state_space()``;
 * ``symeom, all``: every parameter symbolic; the state matrix
   ``[[R, S], [-M^-1 K, -M^-1 C]]`` by Cramer's rule (``Matrix.cramer_solve``,
@@ -43,7 +43,7 @@ import sympy as sp
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import ROOT, machine_info, summary, write_json  # noqa: E402
 
-from models.bicycle import PARAMETERS, bicycle_equations  # noqa: E402
+from symeom.models.bicycle import PARAMETERS, bicycle_equations  # noqa: E402
 
 PUBLISHED_M = np.array([[80.81722, 2.31941332208709], [2.31941332208709, 0.29784188199686]])
 PUBLISHED_C1 = np.array([[0.0, 33.86641391492494], [-0.85035641456978, 1.68540397397560]])

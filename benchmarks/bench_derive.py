@@ -62,7 +62,7 @@ def _models(quick: bool) -> list[tuple[str, str, Callable]]:
         keep = {"smd", "quarter_car", "half_car", "half_car_all"}
         return [r for r in rows if r[0] in keep]
     try:
-        from models.bicycle import bicycle_equations
+        from symeom.models.bicycle import bicycle_equations
 
         bicycle_equations()  # works?
         rows.append(("bicycle", "bicycle_equations(), v symbolic (nonholonomic)",
@@ -93,7 +93,7 @@ def run(quick: bool = False, repeats: int = 5) -> dict:
     from peer_mechanics import compare_with_symeom, half_car_kane
 
     import symeom
-    from models.half_car import half_car
+    from symeom.models.half_car import half_car
 
     models = _models(quick)
     funcs = {key: f for key, _, f in models}

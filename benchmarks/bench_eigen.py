@@ -52,8 +52,8 @@ def numeric_state_matrix(eqs) -> np.ndarray:
 def rederive_eigenvalues(values: np.ndarray) -> np.ndarray:
     """Method (b): a numeric derivation per speed (EoM's way); eigenvalues ``(N, nx)``."""
     import symeom
-    from models.half_car_wings import half_car_wings
     from symeom.codegen import _sort_eigenvalues
+    from symeom.models.half_car_wings import half_car_wings
 
     out = []
     for u in values:
@@ -96,8 +96,8 @@ def run(quick: bool = False, repeats: int = 5) -> dict:
         the setup times (derivation, compilation, symbolic state space).
     """
     import symeom
-    from models.half_car_wings import half_car_wings
     from symeom.codegen import _sort_eigenvalues
+    from symeom.models.half_car_wings import half_car_wings
 
     t0 = time.perf_counter()
     eqs = symeom.derive(half_car_wings(preset="C"))

@@ -16,7 +16,7 @@ Usage::
 
     python benchmarks/bench_eval.py                       # tests' quarter car
     python benchmarks/bench_eval.py --model yaw_plane     # tests' yaw plane (speed path)
-    python benchmarks/bench_eval.py --model models.half_car_wings:half_car_wings
+    python benchmarks/bench_eval.py --model symeom.models.half_car_wings:half_car_wings
     python benchmarks/bench_eval.py --quick               # CI smoke
 
 ``--model`` is a built-in name (``quarter_car``, ``yaw_plane``: the hand-written

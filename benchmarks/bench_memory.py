@@ -111,7 +111,7 @@ def run(quick: bool = False, points: int | None = None, chunk: int | None = None
         The child's measurements and ``below_target`` (both peaks below 1 GiB).
     """
     import symeom
-    from models.half_car_wings import half_car_wings
+    from symeom.models.half_car_wings import half_car_wings
 
     points = points or (20_000 if quick else 1_000_000)
     num = symeom.derive(half_car_wings(preset="C")).compile()

@@ -151,7 +151,7 @@ def run(quick: bool = False, repeats: int = 5) -> dict:
     import control
 
     import symeom
-    from models.half_car_wings import half_car_wings
+    from symeom.models.half_car_wings import half_car_wings
 
     eqs = symeom.derive(half_car_wings(preset="C"))
     num = eqs.compile()

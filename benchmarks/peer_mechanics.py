@@ -186,7 +186,7 @@ if __name__ == "__main__":
     import time
 
     import symeom
-    from models.half_car import half_car
+    from symeom.models.half_car import half_car
 
     t0 = time.perf_counter()
     peer = half_car_kane()

@@ -45,10 +45,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from models.half_car import PARAMETERS as HALF_CAR_PARAMETERS
-from models.half_car import build_half_car
 from symeom import Body, Link, Parameter, ParameterSet, RigidPoint, Sensor, System, Wing
 from symeom.items.wing import thesis_a2_derivatives
+from symeom.models.half_car import PARAMETERS as HALF_CAR_PARAMETERS
+from symeom.models.half_car import build_half_car
 
 PARAMETERS = HALF_CAR_PARAMETERS + (
     Parameter("mbc", 0.0, "kg", "bell crank mass"),

@@ -54,7 +54,8 @@ def load_model(spec: str):
         if cwd not in sys.path:
             sys.path.insert(0, cwd)
         module = None
-        for candidate in ((name, f"models.{name}") if "." in name else (f"models.{name}",)):
+        for candidate in (f"symeom.models.{name}", name) if "." in name else (
+                f"symeom.models.{name}",):
             try:
                 module = importlib.import_module(candidate)
                 break

@@ -874,7 +874,7 @@ def write_module(eqs, path, speed: str | None = "u") -> Path:
 
 def load_equations(spec: str):
     """Equations from a model spec: ``pkg.module:function``, ``path/file.py[:function]``
-    or a bare model name (looked up as ``models.<name>``).
+    or a bare model name (looked up as ``symeom.models.<name>``).
 
     The function is called without arguments; a returned
     :class:`~symeom.equations.Equations` is used as is, anything else is

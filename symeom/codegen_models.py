@@ -24,12 +24,12 @@ MODELS = (
 
 
 def derive_for_codegen(name: str):
-    """Equations of ``models.<name>`` with every parameter symbolic.
+    """Equations of ``symeom.models.<name>`` with every parameter symbolic.
 
     A model that needs chosen coordinates (the bicycle's lean and steer)
     provides ``<name>_equations(symbolic=...)``, which is used instead.
     """
-    module = importlib.import_module(f"models.{name}")
+    module = importlib.import_module(f"symeom.models.{name}")
     special = getattr(module, f"{name}_equations", None)
     if special is not None:
         return special(symbolic="all")

@@ -69,7 +69,7 @@ def derive(
     Examples
     --------
     >>> import symeom
-    >>> from models.quarter_car import quarter_car
+    >>> from symeom.models.quarter_car import quarter_car
     >>> eqs = symeom.derive(quarter_car(symbolic="all"))
     >>> eqs.coordinates
     ['sprung_z', 'unsprung_z']

@@ -233,7 +233,7 @@ class Equations:
         Examples
         --------
         >>> import symeom
-        >>> from models.half_car import half_car
+        >>> from symeom.models.half_car import half_car
         >>> num = symeom.derive(half_car()).compile()
         >>> num.eigenvalues(u=50.0).shape
         (8,)

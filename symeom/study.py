@@ -59,7 +59,7 @@ ZERO_TOL = 1e-8
 
 
 def _configurations() -> dict[str, dict[str, float] | None]:
-    from models.half_car_wings import PRESETS
+    from symeom.models.half_car_wings import PRESETS
 
     out: dict[str, dict[str, float] | None] = {"no wings": None}
     for name, values in PRESETS.items():
@@ -159,8 +159,8 @@ def derive_models(progress: Callable[[str], None] | None = None,
     -------
     StudyModels
     """
-    from models.half_car import half_car
-    from models.half_car_wings import half_car_wings
+    from symeom.models.half_car import half_car
+    from symeom.models.half_car_wings import half_car_wings
 
     say = progress or (lambda text: None)
     wings, nowings, equations, seconds = {}, {}, {}, {}

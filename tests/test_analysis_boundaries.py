@@ -7,8 +7,8 @@ import pytest
 import sympy as sp
 
 import symeom
-from models.half_car_wings import half_car_wings
 from symeom.analysis import stability_boundaries
+from symeom.models.half_car_wings import half_car_wings
 
 
 def test_hurwitz_boundary_of_a_flutter_toy():

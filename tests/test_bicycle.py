@@ -50,8 +50,8 @@ import scipy.optimize
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from models.bicycle import IGNORABLE, PARAMETERS, SPEEDS, bicycle_equations
 from symeom.compiled import speed_polynomial
+from symeom.models.bicycle import IGNORABLE, PARAMETERS, SPEEDS, bicycle_equations
 
 # Meijaard et al. (2007), benchmark values at the Table 1 parameters
 PUBLISHED_M = np.array([[80.81722, 2.31941332208709],

@@ -11,11 +11,11 @@ import pytest
 import sympy as sp
 
 import symeom
-from models.bounce_pitch import bounce_pitch
-from models.quarter_car import quarter_car
-from models.shimmy import shimmy
-from models.smd import smd
-from models.yaw_plane import yaw_plane
+from symeom.models.bounce_pitch import bounce_pitch
+from symeom.models.quarter_car import quarter_car
+from symeom.models.shimmy import shimmy
+from symeom.models.smd import smd
+from symeom.models.yaw_plane import yaw_plane
 
 S = lambda name: sp.Symbol(name, real=True)  # noqa: E731
 

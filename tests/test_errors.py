@@ -135,7 +135,7 @@ def test_wing_unknown_derivative():
 
 
 def test_unknown_model_parameter():
-    from models.half_car import half_car
+    from symeom.models.half_car import half_car
 
     with pytest.raises(symeom.ParameterError, match="unknown parameter.*kk"):
         half_car(kk=1.0)

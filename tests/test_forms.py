@@ -7,9 +7,9 @@ import scipy.linalg
 import sympy as sp
 
 import symeom
-from models.bounce_pitch import bounce_pitch
-from models.shimmy import shimmy
 from symeom import Body, RigidPoint, Spring, System, weight
+from symeom.models.bounce_pitch import bounce_pitch
+from symeom.models.shimmy import shimmy
 
 
 def _num(m):
@@ -71,7 +71,7 @@ def test_statically_indeterminate_preload_follows_stiffness():
 
 def test_determinate_preload_is_static_balance():
     """Half car tyres carry the axle loads: m g b/(a+b) + muf g at the front."""
-    from models.half_car import half_car
+    from symeom.models.half_car import half_car
 
     eqs = symeom.derive(half_car(symbolic=("a", "b", "m", "muf", "mur", "g")))
     a, b, m, muf, mur, g = (sp.Symbol(n, real=True) for n in ("a", "b", "m", "muf", "mur", "g"))

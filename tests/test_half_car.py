@@ -7,9 +7,9 @@ import pytest
 import sympy as sp
 
 import symeom
-from models.half_car import half_car
-from models.half_car_wings import half_car_wings
-from tests.helpers import assert_printed, eigen_quantities, numeric_state_matrix
+from helpers import assert_printed, eigen_quantities, numeric_state_matrix
+from symeom.models.half_car import half_car
+from symeom.models.half_car_wings import half_car_wings
 
 # Thesis Appendix B, typed from the tables: (real, imag, realhz, imaghz) and
 # (nfreq, zeta, tau, lambda).

@@ -84,7 +84,7 @@ def test_chosen_coordinates_as_combinations():
     With p = T x, T = inverse of [[1, -a], [1, b]], the mass matrix must be
     T^T diag(m, I) T (a hand transform of eq. 2.49's M).
     """
-    from models.bounce_pitch import bounce_pitch
+    from symeom.models.bounce_pitch import bounce_pitch
 
     a, b, m, I = (sp.Symbol(n, real=True) for n in ("a", "b", "m", "I"))
     coords = [("front_point_z", {"chassis_z": 1, "chassis_pitch": -a}),

@@ -8,12 +8,12 @@ import pytest
 import sympy as sp
 
 import symeom
-from models.aircraft import aircraft
-from models.half_car_wings import half_car_wings
-from models.shimmy import shimmy
-from models.smd_wing import smd_wing
+from helpers import numeric_state_matrix
 from symeom.items.wing import DERIVATIVE_NAMES, thesis_a2_derivatives
-from tests.helpers import numeric_state_matrix
+from symeom.models.aircraft import aircraft
+from symeom.models.half_car_wings import half_car_wings
+from symeom.models.shimmy import shimmy
+from symeom.models.smd_wing import smd_wing
 
 R = lambda n: sp.Symbol(n, real=True)  # noqa: E731
 

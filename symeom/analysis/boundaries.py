@@ -118,7 +118,7 @@ def stability_boundaries(eqs, speed: str | None = None, values: dict | None = No
     Examples
     --------
     >>> import symeom
-    >>> from models.half_car_wings import half_car_wings
+    >>> from symeom.models.half_car_wings import half_car_wings
     >>> eqs = symeom.derive(half_car_wings(preset="C"), convention="eom")
     >>> b = symeom.analysis.stability_boundaries(eqs)
     >>> round(b.critical_speed_m_s, 3), b.kind
@@ -222,7 +222,7 @@ def critical_speed_curve(compiled, speed: str = "u", low: float = 1.0, high: flo
     Examples
     --------
     >>> import numpy as np, symeom
-    >>> from models.half_car_wings import half_car_wings
+    >>> from symeom.models.half_car_wings import half_car_wings
     >>> eqs = symeom.derive(half_car_wings(preset="C", symbolic=("u", "voff_f", "voff_r")))
     >>> v = np.array([0.0, 0.02])
     >>> curve = symeom.analysis.critical_speed_curve(eqs.compile(), voff_f=v, voff_r=v)

@@ -33,7 +33,7 @@ MATRICES = ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
 def cases():
     """(case id, builder) pairs; a builder returns Equations."""
     def model(name):
-        for mod in (f"symeom.models.{name}", f"models.{name}"):
+        for mod in (f"symeom.models.{name}", f"symeom.models.{name}"):
             try:
                 return importlib.import_module(mod)
             except ModuleNotFoundError:
