@@ -25,7 +25,7 @@ from _common import HERE, machine_info, side_by_side, write_json
 def _models(quick: bool) -> list[tuple[str, str, Callable]]:
     """``(key, description, build_and_derive)`` of the models to time."""
     import symeom
-    from models import (
+    from symeom.models import (
         aircraft,
         bounce_pitch,
         half_car,

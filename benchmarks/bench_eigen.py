@@ -52,8 +52,8 @@ def numeric_state_matrix(eqs) -> np.ndarray:
 def rederive_eigenvalues(values: np.ndarray) -> np.ndarray:
     """Method (b): a numeric derivation per speed (EoM's way); eigenvalues ``(N, nx)``."""
     import symeom
-    from symeom.codegen import _sort_eigenvalues
     from symeom.models.half_car_wings import half_car_wings
+    from symeom.numeric.runtime import _sort_eigenvalues
 
     out = []
     for u in values:
@@ -64,7 +64,7 @@ def rederive_eigenvalues(values: np.ndarray) -> np.ndarray:
 
 def subs_evalf_eigenvalues(a_sym, u_sym, values: np.ndarray) -> np.ndarray:
     """Method (c): ``subs`` + ``evalf`` of the symbolic ``A`` per speed; ``(N, nx)``."""
-    from symeom.codegen import _sort_eigenvalues
+    from symeom.numeric.runtime import _sort_eigenvalues
 
     out = []
     for u in values:
@@ -96,8 +96,8 @@ def run(quick: bool = False, repeats: int = 5) -> dict:
         the setup times (derivation, compilation, symbolic state space).
     """
     import symeom
-    from symeom.codegen import _sort_eigenvalues
     from symeom.models.half_car_wings import half_car_wings
+    from symeom.numeric.runtime import _sort_eigenvalues
 
     t0 = time.perf_counter()
     eqs = symeom.derive(half_car_wings(preset="C"))

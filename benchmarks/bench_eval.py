@@ -47,8 +47,8 @@ for _p in (ROOT, ROOT / "tests"):
 import numpy as np  # noqa: E402
 import sympy as sp  # noqa: E402
 
-from symeom.codegen import load_equations  # noqa: E402
-from symeom.compiled import compile_equations  # noqa: E402
+from symeom.catalog import load_equations  # noqa: E402
+from symeom.numeric import compile_equations  # noqa: E402
 
 BUILTINS = ("quarter_car", "yaw_plane", "bounce_pitch", "towed_caster")
 

@@ -3,7 +3,7 @@
 The compiled half car with wings (``half_car_wings(preset="C")``, u symbolic) is pickled
 (the pickle holds only the generated source) and a **fresh subprocess** runs::
 
-    symeom.compiled.sweep_eigenvalues(num, u=numpy.linspace(1, 70, points))
+    symeom.numeric.sweep_eigenvalues(num, u=numpy.linspace(1, 70, points))
 
 with the default chunk (``NumericModel.chunk_entries / nx**2`` points per chunk).  The child
 reports the peak traced memory of the sweep (``tracemalloc``: NumPy allocations are traced;
@@ -63,7 +63,7 @@ def child(model_path: str, points: int, chunk: int | None) -> dict:
 
     with open(model_path, "rb") as f:
         num = pickle.load(f)
-    from symeom.compiled import sweep_eigenvalues
+    from symeom.numeric import sweep_eigenvalues
 
     num.eigenvalues(u=np.linspace(1.0, 70.0, 10))  # warm up the kernels
     rss_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024

@@ -5,11 +5,18 @@ system as items whose coefficients may be symbols, derive ``M, C, K, F, G``
 and the state space in closed form, compile them to fast NumPy functions and
 analyse them with python-control.
 
-Data flows one way: model (:class:`System` of items) -> :func:`derive` ->
-:class:`Equations` -> :meth:`Equations.compile` -> analysis -> report.
+Data flows one way, and so do the imports of the stage packages::
+
+    items/     the parts a model is built from, each owning its contribution
+    symbolic/  System -> derive -> Equations (M, C, K, F, G, outputs, state space)
+    numeric/   Equations -> compiled model / generated NumPy module
+    analysis/  modes, frequency and time responses, roads, ride, stability
+    studies/   reports built on all of the above (the half car with wings)
+    catalog.py finds and loads the installed models (symeom.models)
+    cli.py     the symeom command
 """
 
-from . import analysis
+from . import analysis, numeric
 from .analysis import (
     critical_speed,
     dc_gain,
@@ -26,8 +33,6 @@ from .analysis import (
     weighted_rms_acceleration,
     wheelbase_filter,
 )
-from .derivation import derive
-from .equations import Equations
 from .errors import (
     ContradictoryConstraintError,
     DuplicateNameError,
@@ -58,9 +63,9 @@ from .items import (
 )
 from .items.wing import Wing, thesis_a2_derivatives
 from .parameters import Parameter, ParameterSet
-from .system import System
+from .symbolic import Equations, System, derive
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
     "Actuator", "Beam", "Body", "ContradictoryConstraintError", "DuplicateNameError",
@@ -71,5 +76,5 @@ __all__ = [
     "Wing", "analysis", "critical_speed", "dc_gain", "derive", "frequency_response",
     "hankel_singular_values", "modal_table", "mode_shapes", "random_road", "ride_rms",
     "simulate", "stability_margin", "sweep", "thesis_a2_derivatives", "transmission_zeros",
-    "weight", "weighted_rms_acceleration", "wheelbase_filter",
+    "weight", "weighted_rms_acceleration", "wheelbase_filter", "numeric",
 ]

@@ -14,60 +14,18 @@ path to a model file.  Errors are one line on stderr and a non-zero exit.
 from __future__ import annotations
 
 import argparse
-import importlib
-import importlib.util
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
+from .catalog import load_model
 from .errors import ModelError
 
 
 class CliError(ValueError):
     """A user error on the command line (printed as one line)."""
-
-
-def load_model(spec: str):
-    """The object a model spec names (usually the model function).
-
-    ``spec`` is a name in ``models/`` (``half_car_wings``; dashes allowed), a
-    dotted ``package.module[:function]``, or a path ``file.py[:function]``;
-    the function defaults to the module's own name.
-    """
-    target, _, func = spec.partition(":")
-    if target.endswith(".py") or "/" in target:
-        file = Path(target).resolve()
-        if not file.exists():
-            raise CliError(f"model file not found: {target}")
-        root = file.parent.parent if file.parent.name == "models" else file.parent
-        if str(root) not in sys.path:
-            sys.path.insert(0, str(root))
-        mspec = importlib.util.spec_from_file_location(file.stem, file)
-        module = importlib.util.module_from_spec(mspec)
-        mspec.loader.exec_module(module)
-        func = func or file.stem
-    else:
-        name = target.replace("-", "_")
-        cwd = str(Path.cwd())
-        if cwd not in sys.path:
-            sys.path.insert(0, cwd)
-        module = None
-        for candidate in (f"symeom.models.{name}", name) if "." in name else (
-                f"symeom.models.{name}",):
-            try:
-                module = importlib.import_module(candidate)
-                break
-            except ModuleNotFoundError:
-                continue
-        if module is None:
-            raise CliError(f"unknown model '{spec}' (not in models/ and not a file)")
-        func = func or name.rpartition(".")[2]
-    try:
-        return getattr(module, func)
-    except AttributeError:
-        raise CliError(f"model module '{spec}' has no function '{func}'") from None
 
 
 def parse_param(text: str) -> tuple[str, np.ndarray | float]:
@@ -104,7 +62,7 @@ def _build(model_fn, symbolic):
 
 
 def cmd_derive(args) -> int:
-    from .derivation import derive
+    from .symbolic import derive
 
     system = _build(load_model(args.model), _symbols(args.symbols))
     eqs = derive(system, convention=args.convention)
@@ -125,7 +83,7 @@ def cmd_derive(args) -> int:
 
 def cmd_eig(args) -> int:
     from .analysis import modal_table
-    from .derivation import derive
+    from .symbolic import derive
 
     system = _build(load_model(args.model), _symbols(args.symbols))
     eqs = derive(system, convention=args.convention)
@@ -149,11 +107,18 @@ def cmd_eig(args) -> int:
 
 
 def cmd_codegen(args) -> int:
-    from .codegen import write_module
-    from .derivation import derive
+    from .catalog import load_equations, regenerate_codegen
+    from .numeric import write_module
 
-    system = _build(load_model(args.model), _symbols(args.symbols))
-    eqs = derive(system, convention=args.convention)
+    if args.all:
+        for path in regenerate_codegen(args.root):
+            print(path)
+        return 0
+    if args.model is None:
+        raise CliError("codegen needs a MODEL (or --all)")
+    symbols = _symbols(args.symbols)
+    eqs = load_equations(args.model, convention=args.convention,
+                         **({} if symbols is None else {"symbolic": symbols}))
     out = Path(args.output) if args.output else Path("codegen") / f"{eqs.name}.py"
     write_module(eqs, out, speed=eqs.speed)
     print(out)
@@ -161,7 +126,7 @@ def cmd_codegen(args) -> int:
 
 
 def cmd_study(args) -> int:
-    from .study import run_study
+    from .studies.half_car_wings import run_study
 
     if args.name.replace("_", "-") != "half-car-wings":
         raise CliError(f"unknown study '{args.name}' (available: half-car-wings)")
@@ -174,8 +139,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="symeom", description=__doc__.split("\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
 
-    def common(sp_):
-        sp_.add_argument("model", help="name in models/ (e.g. half_car_wings) or file.py")
+    def common(sp_, optional=False):
+        sp_.add_argument("model", nargs="?" if optional else None,
+                         help="installed model (e.g. half_car_wings) or file.py")
         sp_.add_argument("--symbols", help="comma-separated symbolic parameters, or 'all'")
         sp_.add_argument("--convention", choices=("consistent", "eom"), default="consistent")
 
@@ -193,8 +159,12 @@ def build_parser() -> argparse.ArgumentParser:
     e.set_defaults(func=cmd_eig)
 
     c = sub.add_parser("codegen", help="write a standalone NumPy module")
-    common(c)
+    common(c, optional=True)
     c.add_argument("-o", "--output", help="output file (default codegen/<name>.py)")
+    c.add_argument("--all", action="store_true",
+                   help="regenerate the committed modules of codegen/ (every model, all "
+                        "parameters symbolic)")
+    c.add_argument("--root", default=".", help="repository root for --all (default: .)")
     c.set_defaults(func=cmd_codegen)
 
     s = sub.add_parser("study", help="the half car with wings study, report to a folder")

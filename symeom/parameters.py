@@ -6,12 +6,13 @@ Every model in ``models/`` follows one contract::
 
 ``values`` override the defaults; names listed in ``symbolic`` (or
 ``symbolic="all"``) become SymPy symbols of that name.  The numbers the model
-was built with are remembered on the :class:`~symeom.system.System`, so that a
+was built with are remembered on the :class:`~symeom.symbolic.system.System`, so that a
 compiled model can use them as defaults.
 """
 
 from __future__ import annotations
 
+import random
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from numbers import Number
@@ -146,3 +147,9 @@ class ParameterSet(Mapping):
             p = self.spec[n]
             out.append(Parameter(p.name, self.defaults[n], p.unit, p.description))
         return out
+
+
+def numeric_point(symbols, seed: int = 12345) -> dict:
+    """Random values in [0.7, 1.3] for symbols: a generic point for rank and sign tests."""
+    rng = random.Random(seed)
+    return {s: rng.uniform(0.7, 1.3) for s in sorted(symbols, key=lambda s: s.name)}

@@ -17,7 +17,7 @@ def test_hurwitz_boundary_of_a_flutter_toy():
     p(s) = m s^2 + (c - d u) s + k; H_1 = a_1 = c - d u vanishes at u = c/d, and
     a_0 = k never does.
     """
-    from symeom.equations import Equations
+    from symeom import Equations
     from symeom.parameters import Parameter
 
     u = sp.Symbol("u", real=True)

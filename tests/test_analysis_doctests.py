@@ -10,6 +10,7 @@ import pytest
 MODULES = [
     "symeom.analysis._core",
     "symeom.analysis.modal",
+    "symeom.analysis.gains",
     "symeom.analysis.frequency",
     "symeom.analysis.time",
     "symeom.analysis.road",
@@ -17,9 +18,9 @@ MODULES = [
     "symeom.analysis.stability",
     "symeom.analysis.sweep",
     "symeom.analysis.boundaries",
-    "symeom.derivation",
-    "symeom.equations",
-    "symeom.system",
+    "symeom.symbolic.derivation",
+    "symeom.symbolic.equations",
+    "symeom.symbolic.system",
 ]
 
 

@@ -38,7 +38,7 @@ So the state matrix is block triangular, with the lean/steer block
 ``[lean, steer, lean rate, steer rate]`` and a nilpotent remainder (six roots
 that are zero by construction).  ``M, C1, K0, K2`` are the ``[:2, :2]`` blocks of
 the ``v**0`` of ``M``, ``v**1`` of ``C``, and ``v**0 / g`` and ``v**2`` of ``K``
-(:func:`symeom.compiled.speed_polynomial`).
+(:func:`symeom.symbolic.speed_polynomial`).
 """
 
 from __future__ import annotations
@@ -50,8 +50,8 @@ import scipy.optimize
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from symeom.compiled import speed_polynomial
 from symeom.models.bicycle import IGNORABLE, PARAMETERS, SPEEDS, bicycle_equations
+from symeom.symbolic import speed_polynomial
 
 # Meijaard et al. (2007), benchmark values at the Table 1 parameters
 PUBLISHED_M = np.array([[80.81722, 2.31941332208709],

@@ -1,4 +1,4 @@
-"""Generated standalone modules (symeom.codegen) against the compiled model.
+"""Generated standalone modules (symeom.numeric.codegen) against the compiled model.
 
 A generated module must evaluate exactly like ``Equations.compile()`` (1e-12),
 import only NumPy (plus ``typing``/``__future__``) at top level, document
@@ -28,8 +28,9 @@ from test_compiled import (
     yaw_plane,
 )
 
-from symeom.codegen import codegen_main, load_equations, module_source, write_module
-from symeom.compiled import compile_equations
+from symeom.catalog import load_equations
+from symeom.cli import main as cli_main
+from symeom.numeric import compile_equations, module_source, write_module
 from symeom.parameters import Parameter
 
 TESTS = Path(__file__).resolve().parent
@@ -59,7 +60,7 @@ def test_source_independent_of_hash_seed():
     """Same text in fresh interpreters with different PYTHONHASHSEED values."""
     code = (
         "import sys; from test_compiled import yaw_plane, bounce_pitch; "
-        "from symeom.codegen import module_source; "
+        "from symeom.numeric import module_source; "
         "sys.stdout.write(module_source(yaw_plane()) + module_source(bounce_pitch()))"
     )
     expected = module_source(yaw_plane()) + module_source(bounce_pitch())
@@ -195,7 +196,7 @@ def test_awkward_parameter_names(tmp_path):
     np.testing.assert_allclose(got, ref.eigenvalues(ks=3e4, kt=1.5e5), rtol=1e-12)
 
 
-def test_codegen_main_and_load_equations(tmp_path):
+def test_codegen_command_and_load_equations(tmp_path):
     spec_file = tmp_path / "my_model.py"
     spec_file.write_text(
         "import sys\n"
@@ -206,5 +207,5 @@ def test_codegen_main_and_load_equations(tmp_path):
     eqs = load_equations(str(spec_file))
     assert eqs.name == "quarter_car"
     out = tmp_path / "out" / "qc.py"
-    assert codegen_main([f"{spec_file}:my_model", "-o", str(out)]) == 0
+    assert cli_main(["codegen", f"{spec_file}:my_model", "-o", str(out)]) == 0
     assert out.read_text() == module_source(quarter_car())

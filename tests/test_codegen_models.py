@@ -2,7 +2,7 @@
 
 The committed file must equal a fresh generation byte for byte, and its
 numbers must equal the compiled model and a direct SymPy evaluation (1e-12).
-Regenerate with ``python -m symeom.codegen_models`` after changing a model or
+Regenerate with ``symeom codegen --all`` after changing a model or
 the generator.
 """
 
@@ -14,13 +14,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from symeom.codegen import module_source
-from symeom.codegen_models import MODELS, derive_for_codegen
+from symeom.catalog import CODEGEN_MODELS, derive_for_codegen
+from symeom.numeric import module_source
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.fixture(scope="module", params=MODELS)
+@pytest.fixture(scope="module", params=CODEGEN_MODELS)
 def generated(request):
     name = request.param
     eqs = derive_for_codegen(name)
@@ -34,7 +34,7 @@ def generated(request):
 def test_committed_module_is_fresh(generated):
     name, eqs, path, _ = generated
     assert path.read_text() == module_source(eqs, speed=eqs.speed), (
-        f"codegen/{name}.py is stale: run python -m symeom.codegen_models")
+        f"codegen/{name}.py is stale: run symeom codegen --all")
 
 
 def test_committed_module_matches_compiled_and_sympy(generated):

@@ -1,4 +1,4 @@
-"""Compiled numeric models (symeom.compiled) against direct SymPy evaluation.
+"""Compiled numeric models (symeom.numeric.compiled) against direct SymPy evaluation.
 
 The reference for every number is ``Matrix.subs(values).evalf()`` of the
 symbolic matrices (or of ``Equations.state_space()``), compared to 1e-12
@@ -16,10 +16,11 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from symeom.compiled import CompiledModel, compile_equations, speed_polynomial, sweep_eigenvalues
-from symeom.equations import Equations
+from symeom import Equations
 from symeom.errors import NonFiniteError, ParameterError, SingularMassError
+from symeom.numeric import CompiledModel, compile_equations, sweep_eigenvalues
 from symeom.parameters import Parameter
+from symeom.symbolic import speed_polynomial
 
 RTOL = 1e-12
 

@@ -11,8 +11,7 @@ import numpy as np
 import pytest
 
 import symeom
-from symeom.report import SECTIONS
-from symeom.study import batched_ride, critical_speeds, derive_models
+from symeom.studies.half_car_wings import SECTIONS, batched_ride, critical_speeds, derive_models
 
 # thesis Table B.3 (configuration C, EoM's convention, 50 m/s), upper half plane
 TABLE_B3 = [(-9.59, 79.49), (-11.74, 79.82), (-0.88, 6.22), (-0.19, 0.0), (-0.64, 0.0)]

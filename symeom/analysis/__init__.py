@@ -31,18 +31,8 @@ from .frequency import (
     frequency_response,
     wheelbase_filter,
 )
-from .modal import (
-    ModalRow,
-    ModalTable,
-    ModeShapes,
-    dc_gain,
-    hankel_singular_values,
-    modal_order,
-    modal_properties,
-    modal_table,
-    mode_shapes,
-    transmission_zeros,
-)
+from .gains import ModeShapes, dc_gain, hankel_singular_values, mode_shapes, transmission_zeros
+from .modal import ModalRow, ModalTable, modal_order, modal_properties, modal_table
 from .ride import (
     ISO2631_PARAMETERS,
     RmsResult,

@@ -155,7 +155,7 @@ def stability_boundaries(eqs, speed: str | None = None, values: dict | None = No
     result = StabilityBoundaries(u, sp.Poly(sum(c * s**k for k, c in enumerate(reversed(coeffs))),
                                             s), a0, hurwitz, div, flut)
     if check:
-        from ..compiled import compile_equations
+        from ..numeric import compile_equations
 
         num_model = compile_equations(eqs, speed=name)
         fixed = {k.name: float(v) for k, v in subs.items()}

@@ -1,5 +1,12 @@
-"""The items a system is built from: one frozen dataclass per kind of item."""
+"""The items a system is built from: one frozen dataclass per kind of item.
 
+Each item class owns what it contributes to the equations: its
+``contributions(ctx)`` method returns the records of :mod:`._contrib`
+(rows of relative motion with stiffness, damping, constraints, loads, inputs,
+outputs).  A new item type is one new module here.
+"""
+
+from ._contrib import GROUND
 from .beam import Beam
 from .body import Body
 from .link import Link
@@ -9,6 +16,6 @@ from .signals import Actuator, Sensor
 from .spring import Spring
 
 __all__ = [
-    "Actuator", "Beam", "Body", "FlexPoint", "Link", "Load", "NhPoint", "RigidPoint",
+    "GROUND", "Actuator", "Beam", "Body", "FlexPoint", "Link", "Load", "NhPoint", "RigidPoint",
     "Sensor", "Spring", "weight",
 ]

@@ -6,7 +6,10 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from ..errors import GeometryError
 from ._base import body_name, pair, scalar, vector3
+from ._contrib import Elastic, Rows
+from ._geometry import skew, unit_between
 
 
 @dataclass(frozen=True, init=False)
@@ -43,3 +46,37 @@ class Beam:
         set_(self, "stiffness", tuple(scalar(k) for k in pair(stiffness, name, "stiffness")))
         set_(self, "perp", vector3(perp, name, "perp"))
         set_(self, "mass_per_length", scalar(mass_per_length))
+
+    def contributions(self, ctx) -> list:
+        """Eight elastic rows (EoM's line_bend_jacobian): per end two transverse
+        displacements and two rotations, both ends with + sign; the stiffness
+        ``(1/l) D^T diag(EI1, 3 EI1, EI2, 3 EI2) D`` relates them to the
+        relative rotations and the shear/curvature modes of the two planes, and the
+        mass per length is lumped with EoM's consistent weights."""
+        unit, l = unit_between(self.locations[0], self.locations[1], self.name)
+        t = unit.cross(self.perp)
+        if all(sp.simplify(c) == 0 for c in t):
+            raise GeometryError(self.name, "perp must not be parallel to the beam")
+        t = (t / sp.sqrt(sum(c**2 for c in t))).applyfunc(sp.simplify)
+        nu = (-unit.cross(t)).row_join(t)
+        blocks = []
+        for k, (b, loc) in enumerate(zip(self.bodies, self.locations, strict=True)):
+            r = ctx.radius(b, loc, self.name)
+            blk = sp.zeros(8, 6)
+            blk[4 * k : 4 * k + 2, :3] = nu.T
+            blk[4 * k : 4 * k + 2, 3:] = -nu.T * skew(r)
+            blk[4 * k + 2 : 4 * k + 4, 3:] = nu.T
+            blocks.append((b, blk))
+        if self.bodies[0] == self.bodies[1]:
+            from ..errors import ModelError
+
+            raise ModelError(self.name, f"connects body '{self.bodies[0]}' to itself")
+        Dm = sp.Matrix([[0, 0, 0, -1, 0, 0, 0, 1], [2 / l, 0, 0, 1, -2 / l, 0, 0, 1],
+                        [0, 0, -1, 0, 0, 0, 1, 0], [0, 2 / l, -1, 0, 0, -2 / l, -1, 0]])
+        ei1, ei2 = self.stiffness
+        S = (Dm.T * sp.diag(ei1, 3 * ei1, ei2, 3 * ei2) * Dm) / l
+        E = sp.Matrix([[6, 0, 0, l, 6, 0, 0, -l], [8, 0, 0, l, -8, 0, 0, l],
+                       [0, 6, -l, 0, 0, 6, l, 0], [0, 8, -l, 0, 0, -8, -l, 0]])
+        Mi = self.mass_per_length * l / 432 * (E.T * sp.diag(sp.Rational(111, 37), 1,
+                                                              sp.Rational(111, 37), 1) * E)
+        return [Elastic(self, Rows(tuple(blocks), 8, None), S, sp.zeros(8, 8), Mi)]

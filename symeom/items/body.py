@@ -4,9 +4,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import sympy as sp
 
+from ..errors import InertiaError, ModelError
+from ..parameters import numeric_point
 from ._base import scalar, vector3
+from ._contrib import Inertia
+from ._geometry import skew
 
 
 @dataclass(frozen=True, init=False)
@@ -63,3 +68,36 @@ class Body:
 
     def __hash__(self):
         return hash(("Body", self.name))
+
+    def contributions(self, ctx) -> list:
+        """Mass block, nominal momentum and EoM's kinematic block ``V`` (see :class:`Inertia`)."""
+        self._check()
+        mass = sp.zeros(6, 6)
+        mass[:3, :3] = self.mass * sp.eye(3)
+        mass[3:, 3:] = self.inertia_matrix
+        momentum = sp.zeros(6, 6)
+        momentum[3:, 3:] = -skew(self.inertia_matrix * self.angular_velocity)
+        momentum[:3, 3:] = -skew(self.mass * self.velocity)
+        kinematics = sp.zeros(6, 6)
+        kinematics[:3, 3:] = skew(self.velocity)
+        return [Inertia(self, mass, momentum, kinematics)]
+
+    def _check(self) -> None:
+        """Refuse a negative mass, an inertia that is not positive semi-definite, or a spin
+        that is not about a principal axis."""
+        point = numeric_point(self.mass.free_symbols | self.inertia_matrix.free_symbols)
+        mval = float(self.mass.xreplace({s: point.get(s, 1.0) for s in self.mass.free_symbols}))
+        if mval < 0:
+            raise InertiaError(self.name, f"negative mass {self.mass}")
+        inertia = np.array(self.inertia_matrix.xreplace(point).evalf(), dtype=float)
+        ev = np.linalg.eigvalsh(inertia)
+        if ev.min() < -1e-9 * max(1.0, abs(ev).max()):
+            raise InertiaError(
+                self.name,
+                f"inertia matrix is not positive semi-definite (eigenvalues {np.round(ev, 6)})",
+            )
+        if any(c != 0 for c in self.angular_velocity):
+            c = self.angular_velocity.cross(self.inertia_matrix * self.angular_velocity)
+            if any(sp.simplify(e) != 0 for e in c):
+                raise ModelError(self.name, "angular_velocity must be along a principal axis "
+                                            "(the body is not spinning about an axis of symmetry)")

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._base import body_name, pair, vector3
+from ._contrib import Constraint, line_hessian
+from .spring import line_rows
 
 
 @dataclass(frozen=True, init=False)
@@ -32,3 +34,8 @@ class Link:
         set_(self, "bodies", tuple(body_name(b) for b in pair(bodies, name, "bodies")))
         set_(self, "locations", tuple(vector3(p, name, "locations")
                                        for p in pair(locations, name, "locations")))
+
+    def contributions(self, ctx) -> list:
+        """One constraint row along the line; its tension gives the line geometric stiffness."""
+        rows, unit, radii, length = line_rows(self, ctx, twist=False)
+        return [Constraint(self, rows, True, line_hessian(rows, unit, radii, length))]

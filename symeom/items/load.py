@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._base import body_name, scalar, vector3
+from ._contrib import StaticLoad
+from ._geometry import skew
 
 
 @dataclass(frozen=True, init=False)
@@ -49,6 +51,25 @@ class Load:
     @property
     def bodies(self) -> tuple[str, str]:
         return (self.body, self.frame)
+
+    def contributions(self, ctx) -> list:
+        """The generalized force at the body's centre of mass and the load stiffness.
+
+        A dead load (``frame`` ground) turns with neither body: its moment about
+        the centre of mass changes as the body rotates, ``-skew(F)`` on the
+        translations and ``-(skew(r) skew(F) + skew(M))`` on the rotations, with
+        the opposite sign on the frame body's rotation columns.
+        """
+        ctx.body(self.frame, self.name)
+        r = ctx.radius(self.body, self.location, self.name)
+        F, Mo = self.force, self.moment
+        force = F.col_join(Mo + skew(r) * F)
+        t = skew(r) * skew(F) + skew(Mo)
+        own, frame = sp.zeros(6, 6), sp.zeros(6, 6)
+        own[:3, 3:], frame[:3, 3:] = -skew(F), skew(F)
+        own[3:, 3:], frame[3:, 3:] = -t, t
+        return [StaticLoad(self, self.body, force,
+                           ((self.body, self.body, own), (self.body, self.frame, frame)))]
 
 
 def weight(body, g=9.81) -> Load:

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._base import body_name, check_count, pair, scalar, vector3
+from ._contrib import Constraint, Elastic, point_hessian, point_rows
+from ._geometry import check_unit_axis, direction_rows
 
 
 @dataclass(frozen=True, init=False)
@@ -26,6 +28,26 @@ class _PointItem:
     moments: int
     axis: sp.Matrix | None
     rolling_axis: sp.Matrix | None
+
+
+def _point_rows(item, ctx):
+    """Rows of a point item at its location, with the direction bases and radii."""
+    needs_axis = item.forces in (1, 2) or item.moments in (1, 2)
+    unit = check_unit_axis(item.axis, item.name) if needs_axis else item.axis
+    if item.rolling_axis is not None:
+        check_unit_axis(item.rolling_axis, item.name, "rolling_axis")
+    for b in item.bodies:
+        ctx.body(b, item.name)
+    bf = direction_rows(item.forces, unit)
+    bm = direction_rows(item.moments, unit)
+    loc = item.location
+    rows = point_rows(ctx, item.name, item.bodies, (loc, loc), bf, bm)
+    radii = tuple(ctx.radius(b, loc, item.name) for b in item.bodies)
+    return rows, bf, bm, unit, radii
+
+
+def _hessian(item, rows, bf, bm, unit, radii):
+    return point_hessian(rows, item.forces, item.moments, bf, bm, unit, radii, item.rolling_axis)
 
 
 def _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis):
@@ -64,6 +86,13 @@ class RigidPoint(_PointItem):
     def __init__(self, name, bodies, location, forces, moments, axis=None, rolling_axis=None):
         _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis)
 
+    def contributions(self, ctx) -> list:
+        """Position-level constraint rows; the reaction gives the point geometric stiffness."""
+        rows, bf, bm, unit, radii = _point_rows(self, ctx)
+        if rows.nrows == 0:
+            return []
+        return [Constraint(self, rows, True, _hessian(self, rows, bf, bm, unit, radii))]
+
 
 @dataclass(frozen=True, init=False)
 class NhPoint(_PointItem):
@@ -75,6 +104,11 @@ class NhPoint(_PointItem):
 
     def __init__(self, name, bodies, location, forces, moments, axis=None):
         _point_fields(self, name, bodies, location, forces, moments, axis, None)
+
+    def contributions(self, ctx) -> list:
+        """Velocity-level constraint rows only: no reaction stiffness."""
+        rows = _point_rows(self, ctx)[0]
+        return [Constraint(self, rows, False, None)] if rows.nrows else []
 
 
 @dataclass(frozen=True, init=False)
@@ -112,3 +146,17 @@ class FlexPoint(_PointItem):
         set_(self, "damping", tuple(scalar(c) for c in pair(damping, name, "damping")))
         set_(self, "s_mtx", None if s_mtx is None else sp.Matrix(s_mtx).applyfunc(scalar))
         set_(self, "d_mtx", None if d_mtx is None else sp.Matrix(d_mtx).applyfunc(scalar))
+
+    def contributions(self, ctx) -> list:
+        """Elastic rows with ``stiffness``/``damping`` repeated along each direction, or the
+        full ``s_mtx``/``d_mtx``; the static force gives the point geometric stiffness."""
+        rows, bf, bm, unit, radii = _point_rows(self, ctx)
+        nf, nm = self.forces, self.moments
+        if nf + nm == 0:
+            return []
+        S = self.s_mtx if self.s_mtx is not None else sp.diag(*([self.stiffness[0]] * nf
+                                                                + [self.stiffness[1]] * nm))
+        D = self.d_mtx if self.d_mtx is not None else sp.diag(*([self.damping[0]] * nf
+                                                                + [self.damping[1]] * nm))
+        return [Elastic(self, rows, sp.Matrix(S), sp.Matrix(D), sp.zeros(nf + nm, nf + nm), {},
+                        _hessian(self, rows, bf, bm, unit, radii))]

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._base import body_name, pair, scalar, vector3
+from ._contrib import Input, Output
+from .spring import line_rows
 
 
 @dataclass(frozen=True, init=False)
@@ -49,6 +51,11 @@ class Actuator:
         set_(self, "rate_gain", scalar(rate_gain))
         set_(self, "twist", bool(twist))
         set_(self, "units", str(units))
+
+    def contributions(self, ctx) -> list:
+        """Force (or moment) directions along the line, with the gains."""
+        rows = line_rows(self, ctx, self.twist)[0]
+        return [Input(self, rows, self.gain, self.rate_gain, self.units)]
 
 
 @dataclass(frozen=True, init=False)
@@ -116,3 +123,9 @@ class Sensor:
         set_(self, "actuator", None if actuator is None else body_name(actuator))
         set_(self, "actuator_gain", scalar(actuator_gain))
         set_(self, "units", str(units))
+
+    def contributions(self, ctx) -> list:
+        """Reading rows along the line, with the gain, order and frame."""
+        rows = line_rows(self, ctx, self.twist)[0]
+        return [Output(self, rows, self.gain, self.order, self.frame, self.actuator,
+                       self.actuator_gain, self.units)]

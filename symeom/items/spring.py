@@ -7,6 +7,8 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ._base import body_name, pair, scalar, vector3
+from ._contrib import Elastic, line_hessian, point_rows
+from ._geometry import direction_rows, unit_between
 
 
 @dataclass(frozen=True, init=False)
@@ -53,3 +55,37 @@ class Spring:
         set_(self, "inertance", scalar(inertance))
         set_(self, "twist", bool(twist))
         set_(self, "preload", None if preload is None else scalar(preload))
+
+    def contributions(self, ctx) -> list:
+        """One elastic row along (or, with ``twist``, about) the line; its tension
+        gives EoM's line geometric stiffness (for a torsion spring too, as EoM)."""
+        return [line_elastic(self, ctx, self.twist, sp.Matrix([[self.stiffness]]),
+                             sp.Matrix([[self.damping]]), sp.Matrix([[self.inertance]]),
+                             {} if self.preload is None else {0: self.preload})]
+
+
+def line_rows(item, ctx, twist: bool):
+    """Rows of a two-point item along (or about) the line from location 1 to location 2.
+
+    Returns
+    -------
+    rows : Rows
+    unit : Matrix
+        Unit vector from location 1 to location 2.
+    radii : tuple
+    length : expr
+    """
+    unit, length = unit_between(item.locations[0], item.locations[1], item.name)
+    for b in item.bodies:
+        ctx.body(b, item.name)
+    rows = point_rows(ctx, item.name, item.bodies, item.locations,
+                      direction_rows(int(not twist), unit), direction_rows(int(twist), unit))
+    radii = tuple(ctx.radius(b, p, item.name) for b, p in zip(item.bodies, item.locations,
+                                                               strict=True))
+    return rows, unit, radii, length
+
+
+def line_elastic(item, ctx, twist, S, D, Mi, known) -> Elastic:
+    """An :class:`Elastic` record for a line item, with the line Hessian."""
+    rows, unit, radii, length = line_rows(item, ctx, twist)
+    return Elastic(item, rows, S, D, Mi, known, line_hessian(rows, unit, radii, length))

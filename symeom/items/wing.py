@@ -27,6 +27,7 @@ import sympy as sp
 
 from ..errors import ModelError
 from ._base import body_name, scalar, vector3
+from ._contrib import Elastic, StaticLoad, point_rows
 
 DERIVATIVE_NAMES = (
     "CXu", "CXw", "CXq", "CYv", "CYp", "CYr", "CZu", "CZw", "CZq",
@@ -144,6 +145,20 @@ class Wing:
         s = {k: self.static.get(k, 0) for k in STATIC_NAMES}
         b, c = self.span, self.chord
         return qS * sp.Matrix([s["CX"], s["CY"], s["CZ"], b * s["Cl"], c * s["Cm"], b * s["Cn"]])
+
+    def contributions(self, ctx) -> list:
+        """Six damping rows to still air (forces and moments at the wing point) and,
+        with static coefficients, their follower load."""
+        body = ctx.body(self.body, self.name)
+        loc = self.location
+        rows = point_rows(ctx, self.name, (self.body, "ground"), (loc, loc), sp.eye(3),
+                          sp.eye(3))
+        out = [Elastic(self, rows, sp.zeros(6, 6), self.damping_matrix(body), sp.zeros(6, 6))]
+        f0 = self.static_force(body)
+        if f0 is not None:
+            # follower load: the derivatives already hold its change with attitude
+            out.append(StaticLoad(self, self.body, rows.blocks[0][1].T * f0))
+        return out
 
     @classmethod
     def flat_plate(cls, name, body, location, span, chord, alpha0=0, cl_alpha=2 * sp.pi,

@@ -1,7 +1,7 @@
-"""Compiled numeric models: fast, batched evaluation of :class:`~symeom.equations.Equations`.
+"""Compiled numeric models: fast, batched evaluation of symbolic Equations.
 
 :func:`compile_equations` (``Equations.compile()``) generates the same module
-text as :func:`symeom.codegen.module_source` (one common-subexpression
+text as :func:`symeom.numeric.codegen.module_source` (one common-subexpression
 elimination shared across all eleven matrices, printed as NumPy code),
 executes it, and wraps its kernels in a :class:`CompiledModel`.
 
@@ -27,11 +27,12 @@ from __future__ import annotations
 import linecache
 
 import numpy as np
-import sympy as sp
-from sympy.polys.polyerrors import BasePolynomialError
 
-from .codegen import MATRIX_NAMES, Matrices, NumericModel, StateSpaceMatrices, _source
-from .parameters import Parameter
+from ..parameters import Parameter
+from ..symbolic.equations import register_backend
+from ..symbolic.speed import speed_polynomial
+from .codegen import _source
+from .runtime import Matrices, NumericModel, StateSpaceMatrices
 
 __all__ = [
     "CompiledModel",
@@ -44,7 +45,7 @@ __all__ = [
 
 
 class CompiledModel(NumericModel):
-    """A compiled numeric model of one :class:`~symeom.equations.Equations`.
+    """A compiled numeric model of one :class:`~symeom.symbolic.equations.Equations`.
 
     Use :func:`compile_equations` (or ``Equations.compile()``) to build it.
     Methods take the parameters as keywords in SI units (see
@@ -140,6 +141,9 @@ def compile_equations(eqs, backend: str = "numpy", speed: str | None = "u") -> C
     return _rebuild(eqs, _source(eqs, allow_undeclared=True, speed=speed))
 
 
+register_backend("numpy", compile_equations)
+
+
 def _rebuild(eqs, source: str) -> CompiledModel:
     """Execute generated ``source`` and wrap its kernels (also used to unpickle)."""
     name = eqs.name if eqs is not None else "model"
@@ -162,77 +166,3 @@ def sweep_eigenvalues(num: NumericModel, chunk: int | None = None, **params) -> 
         Eigenvalues [1/s]: descending ``|s|``, then descending imaginary part.
     """
     return num.eigenvalues(chunk, **params)
-
-
-def _laurent(expr: sp.Expr, u: sp.Symbol) -> dict[int, sp.Expr] | None:
-    """``{k: c_k}`` with ``expr = sum_k c_k u**k`` and ``c_k`` free of ``u``, or None."""
-    if u not in expr.free_symbols:
-        return {0: expr} if expr != 0 else {}
-    for form in (sp.together, sp.cancel):
-        try:
-            num, den = sp.fraction(form(expr))
-            dpoly = sp.Poly(den, u)
-            if len(dpoly.terms()) != 1:
-                continue
-            shift = dpoly.terms()[0][0][0]
-            dcoeff = dpoly.as_expr() / u**shift
-            npoly = sp.Poly(num, u)
-        except BasePolynomialError:
-            continue
-        out = {}
-        for (k,), c in sorted(npoly.as_dict(native=False).items()):
-            coeff = c / dcoeff
-            if coeff != 0:
-                out[k - shift] = coeff
-        if all(u not in c.free_symbols for c in out.values()):
-            return out
-    return None
-
-
-def speed_polynomial(eqs, speed: str = "u") -> dict[str, dict[int, sp.Matrix]] | None:
-    """Split every matrix into a Laurent polynomial in the speed.
-
-    For example the Whipple bicycle ``M q'' + u C1 q' + (K0 + u**2 K2) q`` gives
-    ``{"M": {0: M}, "C": {1: C1}, "K": {0: K0, 2: K2}, ...}``, and the yaw-plane
-    model's ``C`` (terms in ``1/u`` and ``u``) gives powers ``-1`` and ``1``.
-
-    Parameters
-    ----------
-    eqs : Equations
-        The symbolic equations.
-    speed : str, default="u"
-        Name of the speed symbol [m/s].
-
-    Returns
-    -------
-    dict or None
-        Per matrix name, a dict ``power -> coefficient Matrix`` (free of the
-        speed; zero coefficients and all-zero matrices omitted, so a zero
-        matrix gives ``{}``), such that ``matrix == sum_k coeff_k * speed**k``.
-        None when some entry is not a Laurent polynomial in the speed (e.g.
-        ``sqrt(u)``, ``sin(u)`` or ``1/(1 + u)``).
-    """
-    symbols = [s for s in eqs.free_symbols if s.name == speed]
-    u = symbols[0] if symbols else sp.Symbol(speed, real=True)
-    if len(symbols) > 1:  # same name, different assumptions: treat as one symbol
-        eqs = eqs.subs({s: u for s in symbols[1:]})
-    out: dict[str, dict[int, sp.Matrix]] = {}
-    for name in MATRIX_NAMES:
-        m = getattr(eqs, name)
-        terms: dict[int, dict[tuple[int, int], sp.Expr]] = {}
-        for i in range(m.rows):
-            for j in range(m.cols):
-                if m[i, j] == 0:
-                    continue
-                split = _laurent(m[i, j], u)
-                if split is None:
-                    return None
-                for k, c in split.items():
-                    terms.setdefault(k, {})[(i, j)] = c
-        out[name] = {}
-        for k in sorted(terms):
-            coeff = sp.zeros(m.rows, m.cols)
-            for (i, j), c in terms[k].items():
-                coeff[i, j] = c
-            out[name][k] = coeff
-    return out

@@ -15,17 +15,29 @@ use ``v' = M^-1 (F u - C v - K q)``: like EoM they omit the impulsive ``G u'``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ..parameters import Parameter
 from .linalg import cancel_matrix, solve_exact
-from .parameters import Parameter
+from .speed import speed_polynomial
+
+#: Compilers of Equations into numeric models, by backend name.  The numeric
+#: stage registers its own ("numpy") when it is imported, which ``import symeom``
+#: does; the symbolic stage itself never imports the numeric one.
+BACKENDS: dict[str, Callable] = {}
+
+
+def register_backend(name: str, compiler: Callable) -> None:
+    """Make ``Equations.compile(backend=name)`` call ``compiler(eqs, backend=name, speed=...)``."""
+    BACKENDS[name] = compiler
 
 
 @dataclass
 class Equations:
-    """Linearized equations of motion of a :class:`~symeom.system.System`.
+    """Linearized equations of motion of a :class:`~symeom.symbolic.system.System`.
 
     Attributes
     ----------
@@ -224,7 +236,7 @@ class Equations:
         return {p.symbol: p.default for p in self.parameters}
 
     def compile(self, backend: str = "numpy"):
-        """Compile into a fast numeric model (:class:`symeom.compiled.CompiledModel`).
+        """Compile into a fast numeric model (:class:`symeom.numeric.compiled.CompiledModel`).
 
         Parameters default to the numbers the model was built with; when the
         matrices are polynomial in the forward speed (``self.speed``), a speed
@@ -238,9 +250,9 @@ class Equations:
         >>> num.eigenvalues(u=50.0).shape
         (8,)
         """
-        from .compiled import compile_equations
-
-        return compile_equations(self, backend=backend, speed=self.speed or "u")
+        if backend not in BACKENDS:
+            raise ValueError(f"unknown backend {backend!r}; available: {', '.join(BACKENDS)}")
+        return BACKENDS[backend](self, backend=backend, speed=self.speed or "u")
 
     def speed_polynomial(self, speed: str | None = None):
         """Coefficient matrices of each matrix as a Laurent polynomial in the speed.
@@ -252,8 +264,6 @@ class Equations:
             or ``None`` where some entry is not a Laurent polynomial in the speed;
             e.g. the Whipple bicycle gives ``C = {1: C1}``, ``K = {0: K0, 2: K2}``.
         """
-        from .compiled import speed_polynomial
-
         return speed_polynomial(self, speed or self.speed or "u")
 
     # ---------------------------------------------------------- printing

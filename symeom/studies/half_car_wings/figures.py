@@ -3,7 +3,7 @@
 :func:`draw_schematic` draws a side view of a system from its items' geometry (body
 locations, link end points, hinge points, wing locations); the ``plot_*`` functions draw
 the study's results.  Every function returns a :class:`matplotlib.figure.Figure` and
-leaves saving to the caller (:mod:`symeom.report`).
+leaves saving to the caller (:mod:`.sections`).
 """
 
 from __future__ import annotations
@@ -54,8 +54,8 @@ def _spring(ax: Any, p0: tuple[float, float], p1: tuple[float, float], color: st
 
 
 def _draw_items(ax: Any, system: Any, labels: bool) -> None:
-    from .items import Body, FlexPoint, Link, RigidPoint
-    from .items.wing import Wing
+    from ...items import Body, FlexPoint, Link, RigidPoint
+    from ...items.wing import Wing
 
     bodies = {b.name: b for b in system.bodies}
     loc = {name: _xz(b.location) for name, b in bodies.items()}

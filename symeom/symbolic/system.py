@@ -4,11 +4,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from .errors import DuplicateNameError, ModelError
-from .items import Body
-from .parameters import Parameter
-
-GROUND = "ground"
+from ..errors import DuplicateNameError, ModelError
+from ..items import GROUND, Body
+from ..parameters import Parameter
 
 
 class System:

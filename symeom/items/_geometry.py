@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .errors import GeometryError
-from .linalg import numeric_point
+from ..errors import GeometryError
+from ..parameters import numeric_point
 
 
 def skew(v) -> sp.Matrix:

@@ -10,7 +10,7 @@ With ``w = p' + V p`` (body-frame velocities, eq. 2.11) the Newton-Euler
 equations ``mass w' + L w + K p = F u + G u' + reactions`` become, in ``p``,
 ``mass p'' + (mass V + L) p' + (K + L V) p``.  The inertial part of ``L V``
 vanishes; the damper part ``H^T D H V`` is where the conventions differ (see
-:func:`symeom.assembly.velocity_rows`).
+:func:`symeom.symbolic.assembly.velocity_rows`).
 """
 
 from __future__ import annotations
@@ -20,9 +20,9 @@ from collections.abc import Sequence
 
 import sympy as sp
 
+from ..errors import ModelError
 from .assembly import COORDINATE_UNITS, Assembly, assemble, signal_name, velocity_rows
 from .equations import Equations
-from .errors import ModelError
 from .linalg import cancel_matrix, congruence, product, solve_exact
 from .preload import constraint_rows, elastic_rows, solve_preload, tangent_stiffness
 from .reduction import CoordinateSpec, check_independent, check_mass, partition
@@ -83,11 +83,10 @@ def derive(
     J, J_owners = constraint_rows(asm)
     check_independent(J[:, :d], J_owners, "constraints")
     nh_rows, nh_owners, r = [], [], 0
-    for con in asm.nh_points:
-        if con.nrows:
-            nh_rows.append(con)
-            nh_owners.append((con, J.shape[0] + r, con.nrows))
-            r += con.nrows
+    for con in asm.nonholonomic:
+        nh_rows.append(con)
+        nh_owners.append((con, J.shape[0] + r, con.nrows))
+        r += con.nrows
     if nh_rows:
         both = J.col_join(sp.Matrix.vstack(*[c.rows for c in nh_rows]))
         check_independent(both[:, :d], J_owners + nh_owners, "constraints")
@@ -139,14 +138,14 @@ def derive(
         convention=convention,
         coordinates=q_names,
         speeds=v_names,
-        inputs=[signal_name(a.name) for a in asm.actuators],
-        outputs=[signal_name(s.name) for s in asm.sensors],
+        inputs=[signal_name(a.name) for a in asm.inputs],
+        outputs=[signal_name(s.name) for s in asm.outputs],
         M=_clean(M), C=_clean(C), K=_clean(K), F=_clean(F), G=_clean(G),
         R=_clean(R), S=_clean(S),
         Cq=_clean(Cq_out), Cv=_clean(Cv_out), Ca=_clean(Ca_out), D=_clean(D_out),
         parameters=list(system.parameters),
-        input_units=[a.item.units for a in asm.actuators],
-        output_units=[s.item.units for s in asm.sensors],
+        input_units=[a.record.units for a in asm.inputs],
+        output_units=[s.record.units for s in asm.outputs],
         coordinate_units=[_unit_of(c) for c in q_names],
         speed=_speed_symbol(asm),
         system=system,
@@ -170,7 +169,7 @@ def _newton_euler(asm: Assembly, el, Kt: sp.Matrix, convention: str):
     """Stiffness, damping and mass in the 6-per-body coordinates (ground dropped)."""
     H = el.H
     if H.shape[0]:
-        Hv = sp.Matrix.vstack(*[_rows_velocity(asm, con, convention) for con, _, _ in el.owners])
+        Hv = sp.Matrix.vstack(*[velocity_rows(asm, con, convention) for con, _, _ in el.owners])
         Ht = H.T
         K_el = product(Ht, el.S, H)
         D_el = product(Ht, el.D, H)
@@ -189,31 +188,24 @@ def _newton_euler(asm: Assembly, el, Kt: sp.Matrix, convention: str):
     return drop(K6), drop(C6), drop(mass)
 
 
-def _rows_velocity(asm: Assembly, con, convention: str) -> sp.Matrix:
-    for c, rows, _, _ in asm.beams:
-        if c is con:
-            return rows * asm.velocity if convention == "eom" else sp.zeros(*rows.shape)
-    return velocity_rows(asm, con, convention)
-
-
 def _inputs(asm: Assembly):
     d = 6 * (asm.n - 1)
-    if not asm.actuators:
+    if not asm.inputs:
         return sp.zeros(d, 0), sp.zeros(d, 0)
-    F = sp.Matrix.hstack(*[-(a.item.gain * a.rows[:, :d]).T for a in asm.actuators])
-    G = sp.Matrix.hstack(*[-(a.item.rate_gain * a.rows[:, :d]).T for a in asm.actuators])
+    F = sp.Matrix.hstack(*[-(a.record.gain * a.rows[:, :d]).T for a in asm.inputs])
+    G = sp.Matrix.hstack(*[-(a.record.rate_gain * a.rows[:, :d]).T for a in asm.inputs])
     return F, G
 
 
 def _outputs(asm: Assembly, T, R, S, convention: str):
     d = 6 * (asm.n - 1)
     nq, nv = T.shape[1], S.shape[1]
-    ny, nu = len(asm.sensors), len(asm.actuators)
+    ny, nu = len(asm.outputs), len(asm.inputs)
     Cq, Cv, Ca, D = sp.zeros(ny, nq), sp.zeros(ny, nv), sp.zeros(ny, nv), sp.zeros(ny, nu)
-    act_names = [a.name for a in asm.actuators]
+    act_names = [a.name for a in asm.inputs]
     TR, TS = product(T, R), product(T, S)
-    for i, s in enumerate(asm.sensors):
-        it = s.item
+    for i, s in enumerate(asm.outputs):
+        it = s.record
         c = -it.gain * s.rows[:, :d]
         cT = product(c, T)
         if it.order == 1:

@@ -20,7 +20,7 @@ from collections.abc import Sequence
 import numpy as np
 import sympy as sp
 
-from .errors import (
+from ..errors import (
     ContradictoryConstraintError,
     ModelError,
     NoDynamicsError,
@@ -152,7 +152,7 @@ def _partition_T(J: sp.Matrix, ind: list[int], dep: list[int], n: int) -> sp.Mat
 
 def check_mass(Mq: sp.Matrix, coordinates: list[str], body_of, massless: set[str]) -> None:
     """Raise a clear error if the reduced mass matrix is singular."""
-    from .errors import SingularMassError, UnderconstrainedError
+    from ..errors import SingularMassError, UnderconstrainedError
 
     if Mq.shape[0] == 0:
         raise NoDynamicsError(None, "the system has no degree of freedom")

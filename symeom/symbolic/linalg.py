@@ -9,11 +9,16 @@ random point, where a symbolic rank test would be unreliable and slow.
 
 from __future__ import annotations
 
-import random
-
 import numpy as np
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
+
+from ..parameters import numeric_point
+
+__all__ = [
+    "cancel_matrix", "choose_pivot_columns", "congruence", "independent_rows", "numeric_point",
+    "numeric_rank", "product", "solve_exact", "to_numeric",
+]
 
 
 def _domain_pair(A: sp.Matrix, B: sp.Matrix):
@@ -48,12 +53,6 @@ def cancel_matrix(m: sp.Matrix) -> sp.Matrix:
     if m.shape[0] == 0 or m.shape[1] == 0:
         return m
     return DomainMatrix.from_Matrix(m).to_field().to_Matrix()
-
-
-def numeric_point(symbols, seed: int = 12345) -> dict:
-    """Random values in [0.7, 1.3] for symbols: a generic point for rank tests."""
-    rng = random.Random(seed)
-    return {s: rng.uniform(0.7, 1.3) for s in sorted(symbols, key=lambda s: s.name)}
 
 
 def to_numeric(m: sp.Matrix, point: dict) -> np.ndarray:

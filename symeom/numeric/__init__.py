@@ -1,0 +1,18 @@
+"""The numeric stage: symbolic equations compiled into fast NumPy models.
+
+::
+
+    runtime.py    NumericModel: evaluation, state space, eigenvalues (copied into
+                  every generated module)
+    codegen.py    the printer: Equations -> standalone module text
+    compiled.py   CompiledModel: the same text executed in-process (Equations.compile)
+"""
+
+from .codegen import module_source, write_module
+from .compiled import CompiledModel, compile_equations, sweep_eigenvalues
+from .runtime import MATRIX_NAMES, Matrices, NumericModel, StateSpaceMatrices
+
+__all__ = [
+    "MATRIX_NAMES", "CompiledModel", "Matrices", "NumericModel", "StateSpaceMatrices",
+    "compile_equations", "module_source", "sweep_eigenvalues", "write_module",
+]

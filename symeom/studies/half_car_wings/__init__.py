@@ -1,0 +1,35 @@
+"""The half car with wings study (thesis Chapter 5), computed and written to a folder.
+
+::
+
+    configuration.py  configurations A-J, grids, derivation of the two models
+    numerics.py       batched critical speeds, ride RMS, road simulations
+    compute.py        the nine sections' numbers
+    figures.py        the study's figures (matplotlib)
+    sections.py       the report pages
+    run.py            run_study: compute, CSV files, report.html
+"""
+
+from .compute import (
+    StudyResults,
+    compute_study,
+    conventions_study,
+    frequency_study,
+    masses_speeds_study,
+    optimal_linkage,
+    orientation_study,
+    ride_study,
+    sensitivity_study,
+    wing_angle_study,
+)
+from .configuration import CONFIGURATIONS, CONVENTIONS, Settings, StudyModels, derive_models
+from .numerics import batched_ride, critical_speeds
+from .run import run_study
+from .sections import SECTIONS
+
+__all__ = [
+    "CONFIGURATIONS", "CONVENTIONS", "SECTIONS", "Settings", "StudyModels", "StudyResults",
+    "batched_ride", "compute_study", "conventions_study", "critical_speeds", "derive_models",
+    "frequency_study", "masses_speeds_study", "optimal_linkage", "orientation_study",
+    "ride_study", "run_study", "sensitivity_study", "wing_angle_study",
+]

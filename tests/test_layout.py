@@ -1,0 +1,178 @@
+"""The package layout keeps its design: stages import one way, files stay small.
+
+Stages, lowest first (a module may import its own stage and any lower one)::
+
+    errors, parameters  <-  items  <-  symbolic  <-  numeric  <-  analysis
+        <-  catalog  <-  studies  <-  cli, __main__
+
+The top-level ``symeom/__init__.py`` wires the stages together and is exempt.
+Model files (``symeom.models``) sit above everything: they use the public API,
+and no stage below the catalog may import them.
+"""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+PKG = ROOT / "symeom"
+
+LAYERS = {
+    "symeom.errors": 0, "symeom.parameters": 0,
+    "symeom.items": 1,
+    "symeom.symbolic": 2,
+    "symeom.numeric": 3,
+    "symeom.analysis": 4,
+    "symeom.catalog": 5,
+    "symeom.studies": 6,
+    "symeom.cli": 7, "symeom.__main__": 7,
+    "symeom.models": 8,
+}
+MAX_LINES = 500
+
+
+def _module_name(path: Path) -> str:
+    rel = path.relative_to(ROOT).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def _layer(module: str) -> int | None:
+    best = None
+    for prefix, rank in LAYERS.items():
+        if module == prefix or module.startswith(prefix + "."):
+            if best is None or len(prefix) > len(best[0]):
+                best = (prefix, rank)
+    return None if best is None else best[1]
+
+
+def _imports(path: Path) -> list[tuple[int, str]]:
+    """(line, absolute module) of every import in the file, nested ones included."""
+    name = _module_name(path)
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    out = []
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            out += [(node.lineno, a.name) for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[: len(base) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            subs = [f"{mod}.{a.name}" for a in node.names
+                    if mod == "symeom" and _layer(f"{mod}.{a.name}") is not None]
+            # "from .. import catalog" imports the submodule symeom.catalog only
+            out += [(node.lineno, m) for m in subs] if len(subs) == len(node.names) else \
+                [(node.lineno, mod)]
+    return out
+
+
+def _library_files():
+    return sorted(p for p in PKG.rglob("*.py") if p != PKG / "__init__.py")
+
+
+@pytest.mark.parametrize("path", _library_files(), ids=lambda p: str(p.relative_to(ROOT)))
+def test_imports_run_one_way(path):
+    here = _layer(_module_name(path))
+    assert here is not None, f"{path} belongs to no stage: add it to LAYERS"
+    bad = []
+    for line, mod in _imports(path):
+        if mod == "symeom":
+            bad.append((line, mod, "the top-level package (import the stage instead)"))
+            continue
+        if not mod.startswith("symeom."):
+            continue
+        there = _layer(mod)
+        if there is not None and there > here:
+            bad.append((line, mod, f"stage {there} above this file's stage {here}"))
+    assert not bad, f"{path.relative_to(ROOT)} imports upward: {bad}"
+
+
+def test_the_rule_catches_an_upward_import(tmp_path, monkeypatch):
+    """The checker itself: a symbolic module importing the command line is caught."""
+    fake = PKG / "symbolic" / "_layout_probe.py"
+    fake.write_text("from ..cli import main\n")
+    try:
+        with pytest.raises(AssertionError, match="imports upward"):
+            test_imports_run_one_way(fake)
+    finally:
+        fake.unlink()
+
+
+def test_no_file_is_too_long():
+    long = {str(p.relative_to(ROOT)): n for p in PKG.rglob("*.py")
+            if (n := len(p.read_text().splitlines())) > MAX_LINES}
+    assert not long, f"split these by concern (over {MAX_LINES} lines): {long}"
+
+
+def test_items_own_their_contributions():
+    """Every item class builds its own contribution; the symbolic stage knows no item type."""
+    import symeom.items as items
+
+    for name in items.__all__:
+        obj = getattr(items, name)
+        if isinstance(obj, type):
+            assert callable(getattr(obj, "contributions", None)), name
+    for path in (PKG / "symbolic").glob("*.py"):
+        for _, mod in _imports(path):
+            assert not (mod.startswith("symeom.items.") and mod.rpartition(".")[2] not in
+                        ("_contrib", "_geometry")), f"{path.name} imports item module {mod}"
+
+
+def test_package_list_matches_the_folders():
+    conf = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    listed = set(conf["packages"])
+    mapping = conf["package-dir"]
+    found = {_module_name(p.parent) for p in PKG.rglob("__init__.py")}
+    found |= {"symeom.models" + _module_name(p.parent)[len("models"):]
+              for p in (ROOT / mapping["symeom.models"]).rglob("__init__.py")}
+    assert listed == found
+
+
+def test_no_top_level_models_package_is_imported():
+    offenders = []
+    for path in list(ROOT.glob("tests/*.py")) + list(ROOT.glob("benchmarks/*.py")) + \
+            list(PKG.rglob("*.py")) + list((ROOT / "models").rglob("*.py")):
+        for line, mod in _imports(path):
+            if mod == "models" or mod.startswith("models."):
+                offenders.append(f"{path.relative_to(ROOT)}:{line}")
+    assert not offenders
+
+
+def test_installed_models_come_from_the_package():
+    import symeom.models
+
+    assert Path(symeom.models.__file__).resolve().parent == (ROOT / "models").resolve()
+
+
+def test_normal_install_puts_models_under_symeom(tmp_path):
+    """``pip install .`` (not editable) installs symeom.models and no top-level models."""
+    target = tmp_path / "site"
+    proc = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
+         "--target", str(target), str(ROOT)],
+        capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert (target / "symeom" / "models" / "half_car_wings.py").is_file()
+    assert not (target / "models").exists()
+    check = subprocess.run(
+        [sys.executable, "-c",
+         "import symeom.models.quarter_car as q, symeom; "
+         "from symeom.models.quarter_car import quarter_car; "
+         "print(q.__file__); print(len(symeom.derive(quarter_car()).coordinates))"],
+        capture_output=True, text=True, timeout=120, cwd=tmp_path,
+        env={"PYTHONPATH": str(target), "PATH": ""})
+    assert check.returncode == 0, check.stderr
+    first, second = check.stdout.split()
+    assert Path(first).resolve().is_relative_to(target.resolve())
+    assert second == "2"

@@ -1,0 +1,76 @@
+"""Today's derivation gives the same matrices as the implementation before the scaling work.
+
+``tests/reference/forms.json.gz`` holds every model's M, C, K, F, G, R, S and
+output matrices as derived by the implementation tagged ``legacy-core`` (see
+``tests/reference/make_reference.py``).  Entries are compared as rational
+functions: their difference is evaluated exactly at two random rational points
+of all symbols (Schwartz-Zippel: a non-zero rational function vanishes there
+only by coincidence), or at 50 digits where irrational constants (sqrt, pi)
+remain; coordinates, speeds, inputs and outputs must match by name and order.
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import random
+import sys
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+HERE = Path(__file__).resolve().parent / "reference"
+sys.path.insert(0, str(HERE))
+from make_reference import MATRICES, cases  # noqa: E402
+
+with gzip.open(HERE / "forms.json.gz", "rt") as fh:
+    REFERENCE = json.load(fh)
+BUILDERS = dict(cases())
+
+
+def _points(symbols, count=2, seed=20261216):
+    rng = random.Random(seed)
+    names = sorted({s.name for s in symbols})
+    return [{n: sp.Rational(rng.randint(500, 1500), rng.choice((997, 1009, 1013)))
+             for n in names} for _ in range(count)]
+
+
+def assert_same_function(new: sp.Expr, ref: sp.Expr, where: str, points) -> None:
+    diff = sp.sympify(new) - ref
+    if diff == 0:
+        return
+    for pt in points:
+        rep = {s: pt[s.name] for s in diff.free_symbols}
+        d = diff.xreplace(rep)
+        if d.is_Rational:
+            assert d == 0, f"{where}: differs by {d} at {pt}"
+            continue
+        scale = max(1, abs(sp.N(sp.sympify(ref).xreplace(
+            {s: pt[s.name] for s in sp.sympify(ref).free_symbols}), 50)))
+        assert abs(sp.N(d, 50)) <= sp.Float("1e-35") * scale, f"{where}: differs at {pt}"
+
+
+@pytest.mark.parametrize("case", sorted(REFERENCE))
+def test_matrices_equal_the_previous_implementation(case):
+    ref = REFERENCE[case]
+    eqs = BUILDERS[case]()
+    for key in ("coordinates", "speeds", "inputs", "outputs"):
+        assert list(getattr(eqs, key)) == ref[key], (case, key)
+    symbols = {s.name: s for s in eqs.free_symbols}
+    points = _points(eqs.free_symbols)
+    for name in MATRICES:
+        m = getattr(eqs, name)
+        assert list(m.shape) == ref["shapes"][name], (case, name)
+        for i, row in enumerate(ref["matrices"][name]):
+            for j, text in enumerate(row):
+                expected = sp.sympify(text, locals=symbols)
+                assert_same_function(m[i, j], expected, f"{case} {name}[{i},{j}]", points)
+
+
+def test_the_comparison_can_fail():
+    """A changed coefficient is caught (guards the comparison itself)."""
+    k, m = sp.symbols("k m", positive=True)
+    with pytest.raises(AssertionError):
+        assert_same_function(2 * k / m, sp.sympify("2*k/m + k/(1000*m**2)"), "probe",
+                             _points({k, m}))
