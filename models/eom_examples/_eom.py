@@ -1,0 +1,47 @@
+"""Helpers that translate eom_pkg's input-file conventions into symeom items.
+
+Only conventions that differ are here; everything else maps one to one
+(``rigid_point`` -> :class:`~symeom.RigidPoint`, ``flex_point`` ->
+:class:`~symeom.FlexPoint`, ``load`` -> :class:`~symeom.Load`, ...).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from symeom import Beam, Body
+
+
+def thin_rod(name: str, end1, end2, mass, **body) -> Body:
+    """eom_pkg's ``thin_rod``: a slender rod of ``mass`` [kg] between two points [m].
+
+    The mass centre is the midpoint and the inertia about it is
+    ``-(m/12) skew(L)^2 = (m/12) (|L|^2 I - L L^T)`` in global axes, ``L`` the
+    rod vector; the products of inertia are returned in the positive-integral
+    convention (``Ixy = (m/12) Lx Ly``), as eom_pkg does.
+    """
+    p1, p2 = sp.Matrix(list(end1)), sp.Matrix(list(end2))
+    L = p2 - p1
+    c = sp.sympify(mass) / 12
+    inertia = [c * (L.dot(L) - L[k] ** 2) for k in range(3)]
+    products = [c * L[0] * L[1], c * L[1] * L[2], c * L[2] * L[0]]
+    return Body(name, mass=mass, inertia=inertia, products=products,
+                location=tuple((p1 + p2) / 2), **body)
+
+
+def beam(name: str, bodies, locations, stiffness, perp=None, **kw) -> Beam:
+    """eom_pkg's ``beam``: ``stiffness`` there is EI/L [N m]; symeom's Beam takes EI.
+
+    eom_pkg builds the bending planes from an arbitrary null-space basis of the
+    beam axis, so its beams are only meaningful with equal stiffness in both
+    planes, as here; ``perp`` (any direction not along the beam) defaults to the
+    coordinate axis least aligned with it.
+    """
+    p1, p2 = sp.Matrix(list(locations[0])), sp.Matrix(list(locations[1]))
+    d = p2 - p1
+    length = sp.sqrt(d.dot(d))
+    if perp is None:
+        k = min(range(3), key=lambda i: abs(float(d[i])))
+        perp = [1 if i == k else 0 for i in range(3)]
+    ei = sp.sympify(stiffness) * length
+    return Beam(name, bodies, locations, stiffness=(ei, ei), perp=perp, **kw)
