@@ -39,6 +39,7 @@ from .errors import (
     GeometryError,
     InertiaError,
     ModelError,
+    ModelWarning,
     NoDynamicsError,
     NonFiniteError,
     ParameterError,
@@ -70,6 +71,7 @@ __version__ = "0.2.0"
 __all__ = [
     "Actuator", "Beam", "Body", "ContradictoryConstraintError", "DuplicateNameError",
     "Equations", "FlexPoint", "GeometryError", "InertiaError", "Link", "Load", "ModelError",
+    "ModelWarning",
     "NhPoint", "NoDynamicsError", "NonFiniteError", "Parameter", "ParameterError",
     "ParameterSet", "RedundantConstraintError", "RigidPoint", "Sensor", "SingularMassError",
     "Spring", "StaticEquilibriumError", "System", "UnderconstrainedError", "UnknownBodyError",

@@ -73,3 +73,7 @@ class ParameterError(ModelError, TypeError):
 
 class NonFiniteError(ModelError, ArithmeticError):
     """A numeric evaluation gave NaN or infinity."""
+
+
+class ModelWarning(UserWarning):
+    """A legal but suspicious model (the message names the item and what to check)."""

@@ -19,6 +19,15 @@ class System:
     parameters : list of Parameter, optional
         The model's symbolic parameters with their default numbers and units
         (set by the model functions in ``models/``).
+    redundant_constraints : {"error", "least_norm"}, default "error"
+        What :func:`~symeom.derive` does with holonomic constraints that repeat
+        what others already impose.  ``"error"`` refuses them
+        (:class:`~symeom.errors.RedundantConstraintError`); ``"least_norm"``
+        accepts them on purpose (e.g. four vertical links holding one block):
+        the kinematics use an independent subset, and the statically
+        indeterminate reactions are shared by least norm, the limit of equally
+        stiff constraints (EoM's pseudo-inverse), with a
+        :class:`~symeom.errors.ModelWarning` naming the items.
 
     Notes
     -----
@@ -35,7 +44,12 @@ class System:
     1
     """
 
-    def __init__(self, name: str, parameters: Iterable[Parameter] | None = None):
+    def __init__(self, name: str, parameters: Iterable[Parameter] | None = None, *,
+                 redundant_constraints: str = "error"):
+        if redundant_constraints not in ("error", "least_norm"):
+            raise ModelError(None, "redundant_constraints must be 'error' or 'least_norm', got "
+                                   f"{redundant_constraints!r}")
+        self.redundant_constraints = redundant_constraints
         self.name = str(name)
         self.items: list = []
         self._by_name: dict[str, object] = {}
