@@ -42,6 +42,8 @@ def _module_name(path: Path) -> str:
     parts = list(rel.parts)
     if parts[-1] == "__init__":
         parts = parts[:-1]
+    if parts and parts[0] == "models":  # installed as symeom.models
+        parts = ["symeom"] + parts
     return ".".join(parts)
 
 
@@ -134,7 +136,7 @@ def test_package_list_matches_the_folders():
     listed = set(conf["packages"])
     mapping = conf["package-dir"]
     found = {_module_name(p.parent) for p in PKG.rglob("__init__.py")}
-    found |= {"symeom.models" + _module_name(p.parent)[len("models"):]
+    found |= {_module_name(p.parent)
               for p in (ROOT / mapping["symeom.models"]).rglob("__init__.py")}
     assert listed == found
 

@@ -1,11 +1,12 @@
-"""Assembly: collect the items' contributions in the 6-per-body coordinates.
+"""Assembly: collect the items' contributions, body by body.
 
 Coordinates are EoM's: per body ``[x, y, z, roll, pitch, yaw]``, small global
 perturbations from the reference configuration (rotations about the global
-axes), ground last.  Each item says what it contributes
-(:mod:`symeom.items._contrib`); this module only gathers the records by kind
-and places their per-body blocks in the full coordinate vector.  It knows no
-item types.
+axes).  Each item says what it contributes (:mod:`symeom.items._contrib`);
+this module only gathers the records by kind, keeps every block attached to
+the body it belongs to (bodies by index, ground dropped: its coordinates are
+zero), and checks what concerns the whole system.  It knows no item types,
+and it never builds a matrix over all the bodies.
 
 Velocities across items (dampers, nonholonomic points, body-frame sensors)
 are ``rows * p' + vrows * p``; ``vrows`` depends on the convention (see
@@ -19,7 +20,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..errors import ModelError
-from ..items import GROUND, Body
+from ..items import GROUND
 from ..items._contrib import (
     Constraint,
     Context,
@@ -35,6 +36,9 @@ from .system import System
 
 COORDINATE_SUFFIXES = ("x", "y", "z", "roll", "pitch", "yaw")
 COORDINATE_UNITS = ("m", "m", "m", "rad", "rad", "rad")
+
+#: Blocks of an item's rows per body index (ground dropped).
+BodyBlocks = dict[int, sp.Matrix]
 
 
 def signal_name(name: str) -> str:
@@ -53,10 +57,11 @@ def signal_name(name: str) -> str:
 
 @dataclass
 class Placed:
-    """A contribution with its rows placed in the full coordinates (nrows x 6N)."""
+    """A contribution with its row blocks keyed by body index (ground dropped)."""
 
     record: object
-    rows: sp.Matrix
+    blocks: BodyBlocks
+    nrows: int
 
     @property
     def item(self):
@@ -66,70 +71,78 @@ class Placed:
     def name(self) -> str:
         return self.record.item.name
 
-    @property
-    def nrows(self) -> int:
-        return self.rows.shape[0]
-
 
 @dataclass
 class Assembly:
-    """Everything the later steps need, in the full 6-per-body coordinates.
+    """The system's contributions, per body.
 
-    Matrices are ``6N x 6N`` with the ground as the last body (N = bodies + 1);
-    :meth:`drop_ground` removes its block.
+    Attributes
+    ----------
+    bodies : list of Body
+        In definition order (ground excluded).
+    mass, momentum, kinematics : list of Matrix
+        Per body, 6x6: mass block, nominal momentum (added to damping), EoM's
+        ``V`` block of ``w = p' + V p``.
+    load_force : list of Matrix
+        Per body, 6x1 static load at the centre of mass.
+    load_stiffness : list of (int, int, Matrix)
+        Load-stiffness blocks by (row body, column body).
+    constraints, nonholonomic, elastic, inputs, outputs : list of Placed
     """
 
     system: System
-    bodies: list[Body]
-    body_names: list[str]
-    mass: sp.Matrix
-    velocity: sp.Matrix  # V: w = p' + V p (EoM kinematics)
-    momentum: sp.Matrix
+    bodies: list
+    mass: list[sp.Matrix]
+    momentum: list[sp.Matrix]
+    kinematics: list[sp.Matrix]
+    load_force: list[sp.Matrix]
+    load_stiffness: list[tuple[int, int, sp.Matrix]] = field(default_factory=list)
     constraints: list[Placed] = field(default_factory=list)
     nonholonomic: list[Placed] = field(default_factory=list)
     elastic: list[Placed] = field(default_factory=list)
     inputs: list[Placed] = field(default_factory=list)
     outputs: list[Placed] = field(default_factory=list)
-    load_force: sp.Matrix | None = None
-    load_stiffness: sp.Matrix | None = None
+
+    def __post_init__(self):
+        self._index = {b.name: k for k, b in enumerate(self.bodies)}
 
     @property
-    def n(self) -> int:
-        """Number of bodies including ground."""
+    def nbodies(self) -> int:
         return len(self.bodies)
 
     @property
     def coordinate_names(self) -> list[str]:
-        return [f"{signal_name(b)}_{s}" for b in self.body_names[:-1] for s in COORDINATE_SUFFIXES]
+        return [f"{signal_name(b.name)}_{s}" for b in self.bodies for s in COORDINATE_SUFFIXES]
 
-    def index(self, body: str) -> int:
-        return self.body_names.index(body)
+    def index(self, body: str) -> int | None:
+        """Index of a body; None for ground."""
+        return None if body == GROUND else self._index[body]
 
-    def place(self, rows: Rows) -> sp.Matrix:
-        """The rows as an ``nrows x 6N`` matrix."""
-        out = sp.zeros(rows.nrows, 6 * self.n)
+    def velocity(self, body: str) -> sp.Matrix:
+        return sp.zeros(3, 1) if body == GROUND else self.bodies[self._index[body]].velocity
+
+    def blocks_of(self, rows: Rows) -> BodyBlocks:
+        """Row blocks keyed by body index, ground dropped, same body summed."""
+        out: BodyBlocks = {}
         for b, blk in rows.blocks:
-            k = 6 * self.index(b)
-            out[:, k : k + 6] += blk
+            k = self.index(b)
+            if k is None:
+                continue
+            out[k] = out[k] + blk if k in out else blk
         return out
 
-    def add_blocks(self, mtx: sp.Matrix, blocks) -> None:
-        """Add (row body, column body, 6x6) blocks into a ``6N x 6N`` matrix."""
+    def square_blocks(self, blocks) -> list[tuple[int, int, sp.Matrix]]:
+        """(row body, column body, 6x6) blocks by index, any block touching ground dropped."""
+        out = []
         for rb, cb, blk in blocks:
-            i, j = 6 * self.index(rb), 6 * self.index(cb)
-            mtx[i : i + 6, j : j + 6] += blk
-
-    def drop_ground(self, m: sp.Matrix, rows: bool = True, cols: bool = True) -> sp.Matrix:
-        d = 6 * (self.n - 1)
-        if rows:
-            m = m[:d, :]
-        if cols:
-            m = m[:, :d]
-        return m
+            i, j = self.index(rb), self.index(cb)
+            if i is not None and j is not None:
+                out.append((i, j, blk))
+        return out
 
 
 def assemble(system: System) -> Assembly:
-    """Collect every item's contributions into matrices of the 6-per-body coordinates.
+    """Collect every item's contributions, per body.
 
     Raises
     ------
@@ -137,16 +150,11 @@ def assemble(system: System) -> Assembly:
         (and subclasses) naming the item: unknown body, zero length, bad axis,
         negative mass, non-positive-definite inertia.
     """
-    bodies = system.bodies + [Body(GROUND)]
-    names = [b.name for b in bodies]
-    N = len(bodies)
-    ctx = Context(system.bodies)
-    mass = sp.zeros(6 * N, 6 * N)
-    V = sp.zeros(6 * N, 6 * N)
-    mom = sp.zeros(6 * N, 6 * N)
-    asm = Assembly(system, bodies, names, mass, V, mom)
-    force = sp.zeros(6 * N, 1)
-    kload = sp.zeros(6 * N, 6 * N)
+    bodies = system.bodies
+    n = len(bodies)
+    ctx = Context(bodies)
+    z6 = sp.zeros(6, 6)
+    asm = Assembly(system, bodies, [z6] * n, [z6] * n, [z6] * n, [sp.zeros(6, 1)] * n)
     for item in system.items:
         contribute = getattr(item, "contributions", None)
         if contribute is None:
@@ -155,27 +163,25 @@ def assemble(system: System) -> Assembly:
                              "contributions(ctx) method)")
         for rec in contribute(ctx):
             if isinstance(rec, Inertia):
-                s = 6 * asm.index(rec.body.name)
-                mass[s : s + 6, s : s + 6] = rec.mass
-                mom[s : s + 6, s : s + 6] = rec.momentum
-                V[s : s + 6, s : s + 6] = rec.kinematics
+                k = asm.index(rec.body.name)
+                asm.mass[k], asm.momentum[k], asm.kinematics[k] = (rec.mass, rec.momentum,
+                                                                   rec.kinematics)
             elif isinstance(rec, StaticLoad):
-                i = 6 * asm.index(rec.body)
-                force[i : i + 6, 0] += rec.force
-                asm.add_blocks(kload, rec.stiffness)
-            elif isinstance(rec, Constraint):
-                target = asm.constraints if rec.holonomic else asm.nonholonomic
-                target.append(Placed(rec, asm.place(rec.rows)))
-            elif isinstance(rec, Elastic):
-                asm.elastic.append(Placed(rec, asm.place(rec.rows)))
-            elif isinstance(rec, Input):
-                asm.inputs.append(Placed(rec, asm.place(rec.rows)))
-            elif isinstance(rec, Output):
-                asm.outputs.append(Placed(rec, asm.place(rec.rows)))
+                k = asm.index(rec.body)
+                asm.load_force[k] = asm.load_force[k] + rec.force
+                asm.load_stiffness += asm.square_blocks(rec.stiffness)
+            elif isinstance(rec, (Constraint, Elastic, Input, Output)):
+                placed = Placed(rec, asm.blocks_of(rec.rows), rec.rows.nrows)
+                if isinstance(rec, Constraint):
+                    (asm.constraints if rec.holonomic else asm.nonholonomic).append(placed)
+                elif isinstance(rec, Elastic):
+                    asm.elastic.append(placed)
+                elif isinstance(rec, Input):
+                    asm.inputs.append(placed)
+                else:
+                    asm.outputs.append(placed)
             else:
                 raise ModelError(item.name, f"unknown contribution {type(rec).__name__}")
-    asm.load_force = force
-    asm.load_stiffness = kload
     actuator_names = [a.name for a in asm.inputs]
     for s in asm.outputs:
         if s.record.actuator is not None and s.record.actuator not in actuator_names:
@@ -183,7 +189,7 @@ def assemble(system: System) -> Assembly:
     return asm
 
 
-def velocity_rows(asm: Assembly, placed: Placed, convention: str) -> sp.Matrix:
+def velocity_rows(asm: Assembly, placed: Placed, convention: str) -> BodyBlocks:
     """Coefficients on ``p`` of the velocity across an item (``rows p' + vrows p``).
 
     ``convention="eom"``: EoM's body-frame velocities, ``rows * V``, which for an
@@ -195,17 +201,22 @@ def velocity_rows(asm: Assembly, placed: Placed, convention: str) -> sp.Matrix:
     item tied to ground the two conventions agree.  Rows without a point pair
     (beams, membranes) get no speed terms.
     """
+    out: BodyBlocks = {}
     if convention == "eom":
-        return placed.rows * asm.velocity
-    out = sp.zeros(*placed.rows.shape)
+        for k, blk in placed.blocks.items():
+            v = asm.kinematics[k]
+            if any(e != 0 for e in v):
+                out[k] = blk * v
+        return out
     rel = placed.record.rows.relative
     if rel is None:
         return out
     b1, b2, bf = rel
-    frame = b2 if b1 == GROUND else b1
-    dv = asm.bodies[asm.index(b1)].velocity - asm.bodies[asm.index(b2)].velocity
+    frame = asm.index(b2 if b1 == GROUND else b1)
+    dv = asm.velocity(b1) - asm.velocity(b2)
     nf = bf.shape[0]
-    if nf and any(c != 0 for c in dv):
-        k = 6 * asm.index(frame)
-        out[:nf, k + 3 : k + 6] = bf * skew(dv)
+    if nf and frame is not None and any(c != 0 for c in dv):
+        blk = sp.zeros(placed.nrows, 6)
+        blk[:nf, 3:] = bf * skew(dv)
+        out[frame] = blk
     return out

@@ -2,15 +2,17 @@
 
 One call per step (thesis Chapter 2)::
 
-    assemble -> constraints and flexible items -> static preload -> tangent
-    stiffness -> Newton-Euler in 6-per-body coordinates -> partition the
-    coordinates -> (nonholonomic speeds) -> outputs -> Equations
+    assemble -> partition the coordinates (per kinematic group) -> Newton-Euler,
+    reduced item by item -> static preload and tangent stiffness (where they
+    survive the reduction) -> (nonholonomic speeds) -> outputs -> Equations
 
 With ``w = p' + V p`` (body-frame velocities, eq. 2.11) the Newton-Euler
 equations ``mass w' + L w + K p = F u + G u' + reactions`` become, in ``p``,
 ``mass p'' + (mass V + L) p' + (K + L V) p``.  The inertial part of ``L V``
 vanishes; the damper part ``H^T D H V`` is where the conventions differ (see
-:func:`symeom.symbolic.assembly.velocity_rows`).
+:func:`symeom.symbolic.assembly.velocity_rows`).  Every product is formed per
+body or per item in the independent coordinates (``p = T q``), so the cost
+follows the size of the model, not the square of its number of bodies.
 """
 
 from __future__ import annotations
@@ -21,11 +23,19 @@ from collections.abc import Sequence
 import sympy as sp
 
 from ..errors import ModelError
-from .assembly import COORDINATE_UNITS, Assembly, assemble, signal_name, velocity_rows
+from .assembly import (
+    COORDINATE_SUFFIXES,
+    COORDINATE_UNITS,
+    Assembly,
+    assemble,
+    signal_name,
+    velocity_rows,
+)
+from .blocks import Accumulator, tidy
 from .equations import Equations
-from .linalg import cancel_matrix, congruence, product, solve_exact
-from .preload import constraint_rows, elastic_rows, solve_preload, tangent_stiffness
-from .reduction import CoordinateSpec, check_independent, check_mass, partition
+from .linalg import congruence, product, solve_exact
+from .preload import Statics
+from .reduction import CoordinateSpec, check_independent, check_mass, partition, partition_dense
 from .system import System
 
 CONVENTIONS = ("consistent", "eom")
@@ -51,8 +61,12 @@ def derive(
     coordinates : list, optional
         The independent coordinates: names such as ``"chassis_z"`` or
         ``(name, {"front_yaw": 1, "rear_yaw": -1})`` linear combinations.
-        Default: chosen deterministically, preferring bodies with mass, in
-        definition order, and each body's x, y, z, roll, pitch, yaw in that order.
+        Default: chosen per kinematic group (bodies joined by constraints),
+        preferring bodies with mass, in definition order, and each body's x, y,
+        z, roll, pitch, yaw in that order; the constraints then fix the others.
+        So a pendulum hinged at its pivot gets its bob's ``x`` (the first free
+        coordinate), not the hinge angle: pass ``coordinates=["bob_pitch"]``
+        to use the angle (any independent choice gives the same dynamics).
     speeds : list, optional
         Independent speeds of a nonholonomic system (names ``<coordinate>_dot``
         or combinations of them); default chosen as for ``coordinates``.
@@ -78,60 +92,67 @@ def derive(
         raise ModelError(None, f"convention must be one of {CONVENTIONS}, got {convention!r}")
     t0 = time.perf_counter()
     asm = assemble(system)
-    d = 6 * (asm.n - 1)
+    part, dropped = partition(asm, _preference(asm), coordinates)
+    q_names = part.names
+    nq = part.nq
 
-    J, J_owners = constraint_rows(asm)
-    check_independent(J[:, :d], J_owners, "constraints")
-    nh_rows, nh_owners, r = [], [], 0
-    for con in asm.nonholonomic:
-        nh_rows.append(con)
-        nh_owners.append((con, J.shape[0] + r, con.nrows))
-        r += con.nrows
-    if nh_rows:
-        both = J.col_join(sp.Matrix.vstack(*[c.rows for c in nh_rows]))
-        check_independent(both[:, :d], J_owners + nh_owners, "constraints")
+    Mq, Cq, Kq = (Accumulator((nq, nq)) for _ in range(3))
+    for k in range(asm.nbodies):
+        T = part.maps[k]
+        if not T.cols:
+            continue
+        mass, mom, V = asm.mass[k], asm.momentum[k], asm.kinematics[k]
+        Mq.add_congruence(T, mass, T)
+        # inertia in the body frame: mass V + momentum on the rates, momentum V on p
+        Cq.add_congruence(T, mass * V + mom, T)
+        Kq.add_congruence(T, mom * V, T)
+    reduced = {id(pl): part.rows(pl.blocks, pl.nrows) for pl in asm.elastic}
+    for pl in asm.elastic:
+        H = reduced[id(pl)]
+        rec = pl.record
+        Hv = part.rows(velocity_rows(asm, pl, convention), pl.nrows)
+        Kq.add_congruence(H, rec.stiffness, H)
+        Kq.add_congruence(H, rec.damping, Hv)
+        Cq.add_congruence(H, rec.damping, H)
+        Mq.add_congruence(H, rec.inertance, H)
+        Cq.add_congruence(H, rec.inertance, Hv)
+    for i, j, blk in asm.load_stiffness:
+        Kq.add_congruence(part.maps[i], blk, part.maps[j])
+    statics = Statics(asm, part, reduced, dropped)
+    statics.check_equilibrium()
+    _tangent_stiffness(asm, statics, Kq)
 
-    el = elastic_rows(asm)
-    pre = solve_preload(asm, J, el)
-    Kt = tangent_stiffness(asm, J_owners, el, pre)
-
-    K6, C6, M6 = _newton_euler(asm, el, Kt, convention)
-    F6, G6 = _inputs(asm)
-
-    names = asm.coordinate_names
-    preference = _preference(asm)
-    T, q_names = partition(J[:, :d], names, preference, coordinates)
-
-    massless = {b.name for b in asm.bodies[:-1] if b.mass == 0}
-    Mq = congruence(T, M6)
+    Mq = Mq.to_matrix()
+    massless = {b.name for b in asm.bodies if b.mass == 0}
     check_mass(Mq, q_names, lambda c: _body_of(asm, c), massless)
-    Cq = congruence(T, C6)
-    Kq = congruence(T, K6)
-    Fq = product(T.T, F6)
-    Gq = product(T.T, G6)
-    nq = len(q_names)
+    Cq, Kq = Cq.to_matrix(), Kq.to_matrix()
+    Fq, Gq = _inputs(asm, part)
 
-    if nh_rows:
-        A_nh = product(sp.Matrix.vstack(*[c.rows[:, :d] for c in nh_rows]), T)
-        Vrows = sp.Matrix.vstack(*[velocity_rows(asm, c, convention)[:, :d] for c in nh_rows])
-        B_nh = product(Vrows, T)
+    if asm.nonholonomic:
+        nh = [part.rows(c.blocks, c.nrows) for c in asm.nonholonomic]
+        A_nh = sp.Matrix.vstack(*[r.dense(nq) for r in nh])
+        B_nh = sp.Matrix.vstack(*[part.rows(velocity_rows(asm, c, convention), c.nrows).dense(nq)
+                                  for c in asm.nonholonomic])
+        owners, r = [], 0
+        for c in asm.nonholonomic:
+            owners.append((c, r, c.nrows))
+            r += c.nrows
+        check_independent(A_nh, owners, "constraints")
         qdot = [f"{q}_dot" for q in q_names]
-        check_independent(A_nh, [(c, i, 1) for i, c in enumerate(_expand(nh_rows))],
-                          "nonholonomic constraints")
-        S, v_names = partition(A_nh, qdot, list(range(nq)), speeds, what="speed")
+        S, v_names = partition_dense(A_nh, qdot, list(range(nq)), speeds, what="speed")
+        # small dense algebra over the q: exact products in one field (linalg.product)
         R = -product(_nh_solve_map(A_nh, qdot, v_names), B_nh)
-        M = congruence(S, Mq)
         MR_C = product(Mq, R) + Cq
+        M = congruence(S, Mq)
         C = product(S.T, MR_C, S)
         K = product(S.T, product(MR_C, R) + Kq)
-        F = product(S.T, Fq)
-        G = product(S.T, Gq)
+        F, G = product(S.T, Fq), product(S.T, Gq)
     else:
         S, R = sp.eye(nq), sp.zeros(nq, nq)
         v_names = [f"{q}_dot" for q in q_names]
         M, C, K, F, G = Mq, Cq, Kq, Fq, Gq
 
-    Cq_out, Cv_out, Ca_out, D_out = _outputs(asm, T, R, S, convention)
+    Cq_out, Cv_out, Ca_out, D_out = _outputs(asm, part, R, S, convention)
 
     eqs = Equations(
         name=system.name,
@@ -150,81 +171,82 @@ def derive(
         speed=_speed_symbol(asm),
         system=system,
     )
-    eqs.preloads = _item_preloads(J_owners, el, pre)
+    eqs._statics = statics
     eqs.derivation_seconds = time.perf_counter() - t0
     return eqs
 
 
-def _item_preloads(J_owners, el, pre) -> dict[str, sp.Matrix]:
+def _tangent_stiffness(asm: Assembly, statics: Statics, Kq: Accumulator) -> None:
+    """Add the Hessians that survive the reduction, with the preloads they need."""
+    for placed in asm.constraints + asm.elastic:
+        if not statics.survives(placed):
+            continue
+        forces = statics.constraint_forces if placed in asm.constraints else \
+            statics.elastic_forces
+        lam = forces[id(placed)]
+        if all(e == 0 for e in lam):
+            continue
+        for key, terms in statics.reduced_hessian(placed, lam).terms.items():
+            Kq.terms[key] += terms
+
+
+def item_preloads(statics: Statics) -> dict[str, sp.Matrix]:
     """Static force of each constraint and flexible item, in its own rows (EoM's preload)."""
     out = {}
-    for con, r0, n in J_owners:
-        out[con.name] = pre.constraint_forces[r0 : r0 + n, :]
-    for con, r0, n in el.owners:
-        out[con.name] = pre.elastic_forces[r0 : r0 + n, :]
+    cf = statics.constraint_forces
+    for pl in statics.asm.constraints:
+        out[pl.name] = cf[id(pl)]
+    ef = statics.elastic_forces
+    for pl in statics.asm.elastic:
+        out[pl.name] = ef[id(pl)]
     return out
 
 
-def _newton_euler(asm: Assembly, el, Kt: sp.Matrix, convention: str):
-    """Stiffness, damping and mass in the 6-per-body coordinates (ground dropped)."""
-    H = el.H
-    if H.shape[0]:
-        Hv = sp.Matrix.vstack(*[velocity_rows(asm, con, convention) for con, _, _ in el.owners])
-        Ht = H.T
-        K_el = product(Ht, el.S, H)
-        D_el = product(Ht, el.D, H)
-        DV_el = product(Ht, el.D, Hv)
-        Mi_el = product(Ht, el.Mi, H)
-        MiV_el = product(Ht, el.Mi, Hv)
-    else:
-        z = sp.zeros(6 * asm.n, 6 * asm.n)
-        K_el = D_el = DV_el = Mi_el = MiV_el = z
-    V = asm.velocity
-    mass = asm.mass + Mi_el
-    # inertia: body masses in the body frame (mass V + momentum), inerters between points
-    C6 = asm.mass * V + asm.momentum + MiV_el + D_el
-    K6 = K_el + Kt + asm.load_stiffness + asm.momentum * V + DV_el
-    drop = asm.drop_ground
-    return drop(K6), drop(C6), drop(mass)
+def statics_of(system: System) -> Statics:
+    """The static problem of ``system`` (default coordinates; preloads do not depend on them)."""
+    asm = assemble(system)
+    part, dropped = partition(asm, _preference(asm))
+    reduced = {id(pl): part.rows(pl.blocks, pl.nrows) for pl in asm.elastic}
+    return Statics(asm, part, reduced, dropped)
 
 
-def _inputs(asm: Assembly):
-    d = 6 * (asm.n - 1)
-    if not asm.inputs:
-        return sp.zeros(d, 0), sp.zeros(d, 0)
-    F = sp.Matrix.hstack(*[-(a.record.gain * a.rows[:, :d]).T for a in asm.inputs])
-    G = sp.Matrix.hstack(*[-(a.record.rate_gain * a.rows[:, :d]).T for a in asm.inputs])
+def _inputs(asm: Assembly, part):
+    nq, nu = part.nq, len(asm.inputs)
+    F, G = sp.zeros(nq, nu), sp.zeros(nq, nu)
+    for k, a in enumerate(asm.inputs):
+        rows = part.rows(a.blocks, a.nrows).dense(nq)
+        F[:, k] = -(a.record.gain * rows).T
+        G[:, k] = -(a.record.rate_gain * rows).T
     return F, G
 
 
-def _outputs(asm: Assembly, T, R, S, convention: str):
-    d = 6 * (asm.n - 1)
-    nq, nv = T.shape[1], S.shape[1]
+def _outputs(asm: Assembly, part, R, S, convention: str):
+    nq, nv = part.nq, S.shape[1]
     ny, nu = len(asm.outputs), len(asm.inputs)
     Cq, Cv, Ca, D = sp.zeros(ny, nq), sp.zeros(ny, nv), sp.zeros(ny, nv), sp.zeros(ny, nu)
     act_names = [a.name for a in asm.inputs]
-    TR, TS = product(T, R), product(T, S)
     for i, s in enumerate(asm.outputs):
         it = s.record
-        c = -it.gain * s.rows[:, :d]
-        cT = product(c, T)
+        cT = -it.gain * part.rows(s.blocks, s.nrows).dense(nq)
         if it.order == 1:
             Cq[i, :] = cT
         else:
-            cTR, cTS = product(c, TR), product(c, TS)
-            cV = -it.gain * velocity_rows(asm, s, convention)[:, :d] if it.frame == "body" else None
+            cTR, cTS = product(cT, R), product(cT, S)
+            cV = None
+            if it.frame == "body":
+                cV = -it.gain * part.rows(velocity_rows(asm, s, convention), s.nrows).dense(nq)
             if it.order == 2:
                 Cq[i, :] = cTR
                 Cv[i, :] = cTS
                 if cV is not None:
-                    Cq[i, :] += product(cV, T)
+                    Cq[i, :] += cV
             else:
                 Ca[i, :] = cTS
                 Cq[i, :] = product(cTR, R)
                 Cv[i, :] = product(cTR, S)
                 if cV is not None:
-                    Cq[i, :] += product(cV, TR)
-                    Cv[i, :] += product(cV, TS)
+                    Cq[i, :] += product(cV, R)
+                    Cv[i, :] += product(cV, S)
         if it.actuator is not None:
             D[i, act_names.index(it.actuator)] = it.actuator_gain
     return Cq, Cv, Ca, D
@@ -242,34 +264,24 @@ def _nh_solve_map(A_nh, qdot, v_names):
             raise ModelError(None, "combined speeds are not supported with nonholonomic "
                                    "constraints yet; choose speeds among the coordinate rates")
     full = A_nh.col_join(sel)
-    inv_first = solve_exact(full, sp.eye(nq)[:, : A_nh.shape[0]])
-    return inv_first
-
-
-def _expand(cons):
-    out = []
-    for c in cons:
-        out += [c] * c.nrows
-    return out
+    return solve_exact(full, sp.eye(nq)[:, : A_nh.shape[0]])
 
 
 def _preference(asm: Assembly) -> list[int]:
     massive, massless = [], []
-    for k, b in enumerate(asm.bodies[:-1]):
+    for k, b in enumerate(asm.bodies):
         (massless if b.mass == 0 else massive).append(k)
     return [6 * k + j for k in massive + massless for j in range(6)]
 
 
 def _body_of(asm: Assembly, coord: str) -> str:
-    for b in asm.body_names[:-1]:
-        if coord.startswith(signal_name(b) + "_"):
-            return b
+    for b in asm.bodies:
+        if coord.startswith(signal_name(b.name) + "_"):
+            return b.name
     return coord
 
 
 def _unit_of(coord: str) -> str:
-    from .assembly import COORDINATE_SUFFIXES
-
     suffix = coord.rsplit("_", 1)[-1]
     if suffix in COORDINATE_SUFFIXES:
         return COORDINATE_UNITS[COORDINATE_SUFFIXES.index(suffix)]
@@ -279,10 +291,10 @@ def _unit_of(coord: str) -> str:
 def _speed_symbol(asm: Assembly) -> str | None:
     """The forward-speed parameter: the one symbol in the bodies' nominal x-velocities."""
     syms = set()
-    for b in asm.bodies[:-1]:
+    for b in asm.bodies:
         syms |= b.velocity[0].free_symbols
     return next(iter(syms)).name if len(syms) == 1 else None
 
 
 def _clean(m: sp.Matrix) -> sp.Matrix:
-    return cancel_matrix(m) if m.free_symbols else m
+    return m.applyfunc(tidy) if m.rows and m.cols else m

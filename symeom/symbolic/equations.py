@@ -96,8 +96,32 @@ class Equations:
     derivation_seconds: float = float("nan")
     coordinate_units: list[str] = field(default_factory=list)
     speed: str | None = None
-    preloads: dict = field(default_factory=dict, repr=False)
     system: object = field(default=None, repr=False, compare=False)
+    _preloads: dict | None = field(default=None, repr=False, compare=False)
+    _statics: object = field(default=None, repr=False, compare=False)
+
+    @property
+    def preloads(self) -> dict:
+        """Static force of every constraint and flexible item (see the class docstring).
+
+        Computed on first use: the derivation itself solves the static problem
+        only where a preload enters the tangent stiffness.
+        """
+        if self._preloads is None:
+            from .derivation import item_preloads, statics_of
+
+            statics = self._statics if self._statics is not None else statics_of(self.system)
+            self._preloads = item_preloads(statics)
+        return self._preloads
+
+    @preloads.setter
+    def preloads(self, value: dict) -> None:
+        self._preloads = dict(value)
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state["_statics"] = None  # holds item closures; rebuilt from the system on demand
+        return state
 
     # ------------------------------------------------------------------ shape
     @property

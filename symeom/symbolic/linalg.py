@@ -1,34 +1,83 @@
-"""Exact sparse linear algebra on symbolic matrices.
+"""Exact linear algebra on symbolic matrices, over small rational-function fields.
 
-Everything symbolic in symeom is solved here, with SymPy's ``DomainMatrix``
-over the rational-function field of the matrix's symbols: exact, sparse, and
-far faster than ``Matrix.inv``.  Rank decisions (which constraints are
-independent, which coordinates can be dependent) are made numerically at a
-random point, where a symbolic rank test would be unreliable and slow.
+Everything symbolic in symeom is solved and multiplied here, with SymPy's
+``DomainMatrix`` over the field of rational functions of *the entries' own*
+symbols: exact, sparse, and far faster than ``Matrix.inv`` or expression
+arithmetic.  The callers keep the matrices small (one item, one body, one
+kinematic group at a time), so each field has few generators.
+
+Non-polynomial atoms (``sqrt(h**2 - h + 1)`` from a symbolic length,
+``Abs(...)``, ``sin(lam)``) become generators of their own: SymPy would
+otherwise fall back to its expression domain, which simplifies after every
+operation and is orders of magnitude slower.  Treating such an atom as an
+independent generator ignores its algebraic relations (``g**2 = h**2 - h +
+1``), which is harmless here: results are exact rational functions of the
+atoms, every decision about singularity is made numerically at a generic point
+with the true values (:mod:`.generic`), and SymPy folds ``sqrt(p)**2`` back to
+``p`` when the result is turned into expressions.
 """
 
 from __future__ import annotations
 
-import numpy as np
 import sympy as sp
+from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 
-from ..parameters import numeric_point
-
-__all__ = [
-    "cancel_matrix", "choose_pivot_columns", "congruence", "independent_rows", "numeric_point",
-    "numeric_rank", "product", "solve_exact", "to_numeric",
-]
+__all__ = ["cancel_matrix", "congruence", "field_of", "product", "solve_exact"]
 
 
-def _domain_pair(A: sp.Matrix, B: sp.Matrix):
-    """Convert A and B to DomainMatrices over one common field."""
-    dA = DomainMatrix.from_Matrix(A)
-    dB = DomainMatrix.from_Matrix(B)
-    K = dA.domain.unify(dB.domain)
-    if not K.is_Field:
-        K = K.get_field()
-    return dA.convert_to(K), dB.convert_to(K)
+def field_of(exprs: list) -> tuple:
+    """``(K, elements, back)``: the field of the expressions' symbols and atoms, the
+    expressions as its elements, and the map from generators back to atoms.
+
+    ``x**(p/q)`` becomes ``g**p`` with the generator ``g = x**(1/q)``; other
+    non-polynomial atoms (``sin(lam)``, ``Abs(h)``, ``x**y``) are generators.
+    """
+    gens: dict = {}
+    subs: dict = {}
+    for e in exprs:
+        if e.is_Rational or e.is_Symbol:
+            continue
+        for pw in e.atoms(sp.Pow):
+            if pw.exp.is_Integer or not pw.free_symbols or pw in subs:
+                continue
+            if pw.exp.is_Rational:
+                root = pw.base ** sp.Rational(1, pw.exp.q)
+                g = gens.setdefault(root, sp.Dummy(f"g{len(gens)}"))
+                subs[pw] = g ** pw.exp.p
+            else:
+                subs[pw] = gens.setdefault(pw, sp.Dummy(f"g{len(gens)}"))
+        for f in e.atoms(sp.Function):
+            if f.free_symbols and f not in subs:
+                subs[f] = gens.setdefault(f, sp.Dummy(f"g{len(gens)}"))
+    if subs:
+        exprs = [e.xreplace(subs) for e in exprs]
+    K, elems = construct_domain(exprs, field=True)
+    back = {d: a for a, d in gens.items()}
+    return K, elems, back
+
+
+def _to_expr(K, x, back: dict):
+    e = K.to_sympy(x)
+    return e.xreplace(back) if back else e
+
+
+def _domain_matrices(mats: list[sp.Matrix]):
+    elems = [e for m in mats for e in m]
+    K, conv, back = field_of(elems)
+    out, k = [], 0
+    for m in mats:
+        rows = [conv[k + i * m.cols : k + (i + 1) * m.cols] for i in range(m.rows)]
+        out.append(DomainMatrix(rows, m.shape, K).to_sparse())
+        k += m.rows * m.cols
+    return K, out, back
+
+
+def _to_Matrix(dm: DomainMatrix, K, back: dict) -> sp.Matrix:
+    out = sp.zeros(*dm.shape)
+    for (i, j), x in dm.to_dok().items():
+        out[i, j] = _to_expr(K, x, back)
+    return out
 
 
 def solve_exact(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
@@ -43,84 +92,16 @@ def solve_exact(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
         return sp.zeros(0, B.shape[1])
     if B.shape[1] == 0:
         return sp.zeros(A.shape[1], 0)
-    dA, dB = _domain_pair(A, B)
-    X = dA.to_sparse().lu_solve(dB.to_sparse())
-    return X.to_Matrix()
+    K, (dA, dB), back = _domain_matrices([A, B])
+    return _to_Matrix(dA.lu_solve(dB), K, back)
 
 
 def cancel_matrix(m: sp.Matrix) -> sp.Matrix:
     """Put every entry of ``m`` in canonical rational form (via the field)."""
     if m.shape[0] == 0 or m.shape[1] == 0:
         return m
-    return DomainMatrix.from_Matrix(m).to_field().to_Matrix()
-
-
-def to_numeric(m: sp.Matrix, point: dict) -> np.ndarray:
-    """Evaluate a symbolic matrix at a point to a float array."""
-    if m.shape[0] == 0 or m.shape[1] == 0:
-        return np.zeros(m.shape)
-    if point:
-        f = sp.lambdify(list(point), m, modules="numpy")
-        return np.asarray(f(*point.values()), dtype=float).reshape(m.shape)
-    return np.array(m.evalf(), dtype=float).reshape(m.shape)
-
-
-def numeric_rank(a: np.ndarray, rtol: float = 1e-9) -> int:
-    """Rank with a relative singular-value tolerance."""
-    if a.size == 0:
-        return 0
-    s = np.linalg.svd(a, compute_uv=False)
-    return int(np.sum(s > rtol * max(s[0], 1.0)))
-
-
-def independent_rows(a: np.ndarray, rtol: float = 1e-9) -> tuple[list[int], list[int]]:
-    """Split row indices into a maximal independent set (first come first kept) and the rest."""
-    keep: list[int] = []
-    drop: list[int] = []
-    basis = np.zeros((0, a.shape[1]))
-    scale = max(np.abs(a).max(initial=0.0), 1.0)
-    for i, row in enumerate(a):
-        trial = np.vstack([basis, row])
-        if numeric_rank(trial, rtol) > basis.shape[0] and np.linalg.norm(row) > rtol * scale:
-            basis = trial
-            keep.append(i)
-        else:
-            drop.append(i)
-    return keep, drop
-
-
-def choose_pivot_columns(a: np.ndarray, order: list[int], rtol: float = 1e-9) -> list[int]:
-    """Columns of ``a`` (rows independent) that form a non-singular square block.
-
-    Columns are tried in ``order`` (most wanted as pivots first); a column is
-    taken when it raises the rank of the chosen set.
-    """
-    chosen: list[int] = []
-    r = 0
-    for j in order:
-        trial = chosen + [j]
-        if numeric_rank(a[:, trial], rtol) > r:
-            chosen = trial
-            r += 1
-            if r == a.shape[0]:
-                break
-    return chosen
-
-
-def _common_domain(mats):
-    from sympy.polys.constructor import construct_domain
-
-    elems = [e for m in mats for e in m]
-    if not elems:
-        return None, []
-    K, conv = construct_domain(elems, field=True)
-    out, k = [], 0
-    for m in mats:
-        n = m.shape[0] * m.shape[1]
-        rows = [conv[k + i * m.shape[1] : k + (i + 1) * m.shape[1]] for i in range(m.shape[0])]
-        out.append(DomainMatrix(rows, m.shape, K).to_sparse())
-        k += n
-    return K, out
+    K, (dm,), back = _domain_matrices([m])
+    return _to_Matrix(dm, K, back)
 
 
 def product(*mats: sp.Matrix) -> sp.Matrix:
@@ -128,11 +109,11 @@ def product(*mats: sp.Matrix) -> sp.Matrix:
     shape = (mats[0].shape[0], mats[-1].shape[1])
     if any(m.shape[0] == 0 or m.shape[1] == 0 for m in mats):
         return sp.zeros(*shape)
-    _, dms = _common_domain(mats)
+    K, dms, back = _domain_matrices(list(mats))
     out = dms[0]
     for d in dms[1:]:
         out = out * d
-    return out.to_Matrix()
+    return _to_Matrix(out, K, back)
 
 
 def congruence(T: sp.Matrix, X: sp.Matrix, T2: sp.Matrix | None = None) -> sp.Matrix:

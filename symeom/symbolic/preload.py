@@ -2,177 +2,280 @@
 
 The reference configuration is an equilibrium.  The constraint forces
 ``lam_c`` (rigid points, links) and the elastic item forces ``lam_e`` (springs,
-flex points, beams) balance the static loads ``f``::
+flex points, beams, ...) balance the static loads ``f``::
 
     J^T lam_c + H^T lam_e = -f
 
-(tension positive for lines, as EoM).  Items with zero stiffness (pure dampers,
-wings) carry no static force, and springs with a given ``preload`` carry that.
+(tension positive for lines, as EoM).  Items with zero stiffness (pure
+dampers, wings) carry no static force, and springs with a given ``preload``
+carry that.  The problem is solved in the independent coordinates ``q``
+(``p = T q``, ``J T = 0``), where the constraint forces drop out::
 
-*Determinate* systems (the remaining unknowns are fixed by equilibrium alone)
-are solved exactly.  *Indeterminate* ones are solved as a linear static
-problem with the elastic stiffness: find the deflection ``x`` with ``J x = 0``
-and ``J^T lam_c + H^T S H x = -f``; then ``lam_e = S H x``.  If that has no
-unique solution either, a :class:`~symeom.errors.StaticEquilibriumError` says
-so: no pseudo-inverse is taken.
+    T^T H^T lam_e = -T^T f
 
-The tangent stiffness follows EoM: the Hessians of lines (string stiffness and
-the rotation of the preload with the bodies) and of points (the rotation of
-constraint forces and moments), plus the stiffness of dead loads.
+*Determinate* systems (``T^T H_u^T`` of the unknown elastic forces has full
+column rank) are solved from that alone.  *Indeterminate* ones are solved as a
+linear static problem with the elastic stiffness: ``(T^T H_u^T S_u H_u T) x =
+-T^T f`` and ``lam_u = S_u H_u T x``.  If neither has a unique solution, a
+:class:`~symeom.errors.StaticEquilibriumError` says so: no pseudo-inverse is
+taken.  The constraint forces follow per kinematic group from ``J^T lam_c =
+-(f + H^T lam_e)``; constraints declared redundant share theirs by least
+norm.
+
+Preloads matter only through the tangent stiffness (EoM's Hessians of the
+items, :mod:`symeom.items._contrib`), and many Hessians vanish once reduced to
+``q`` (a vertical spring on a vertical slider, a slider's reaction): so the
+static problem is solved only when some item's reduced Hessian is non-zero,
+and only for what it needs.  All decisions are made at a generic point
+(:mod:`.generic`), so they do not depend on the scale of the numbers.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import sympy as sp
 
 from ..errors import StaticEquilibriumError
-from .assembly import Assembly, Placed
-from .linalg import (
-    cancel_matrix,
-    independent_rows,
-    numeric_point,
-    numeric_rank,
-    solve_exact,
-    to_numeric,
-)
+from .blocks import Accumulator, ReducedRows, matmul, tidy
+from .generic import GenericMatrix, generic_point, generic_zero
+from .linalg import solve_exact
+
+__all__ = ["Statics"]
 
 
-@dataclass
-class ElasticRows:
-    """All flexible items stacked: rows H, stiffness S, damping D, inertance Mi."""
+class Statics:
+    """The static problem of one derivation; solved lazily, piece by piece.
 
-    H: sp.Matrix
-    S: sp.Matrix
-    D: sp.Matrix
-    Mi: sp.Matrix
-    owners: list[tuple[Placed, int, int]]  # item, first row, number of rows
-    known: dict[int, sp.Expr]  # row -> known static force
+    Parameters
+    ----------
+    asm : Assembly
+    part : Partition
+    reduced : dict
+        ``id(Placed) -> ReducedRows`` of every elastic item (rows in ``q``).
+    dropped : list of (Placed, row)
+        Constraint rows declared redundant (shared by least norm).
+    """
 
+    def __init__(self, asm, part, reduced: dict, dropped: list):
+        self.asm = asm
+        self.part = part
+        self.reduced = reduced
+        self.dropped = {(id(p), r) for p, r in dropped}
 
-def elastic_rows(asm: Assembly) -> ElasticRows:
-    """Stack the flexible items in definition order."""
-    owners = []
-    known: dict[int, sp.Expr] = {}
-    r = 0
-    for pl in asm.elastic:
-        rec = pl.record
-        for k, v in rec.known.items():
-            known[r + k] = v
-        owners.append((pl, r, pl.nrows))
-        r += pl.nrows
-    ncol = 6 * asm.n
-    if not owners:
-        z = sp.zeros(0, 0)
-        return ElasticRows(sp.zeros(0, ncol), z, z, z, [], {})
-    H = sp.Matrix.vstack(*[pl.rows for pl in asm.elastic])
-    S = sp.diag(*[pl.record.stiffness for pl in asm.elastic])
-    D = sp.diag(*[pl.record.damping for pl in asm.elastic])
-    Mi = sp.diag(*[pl.record.inertance for pl in asm.elastic])
-    for i in range(S.shape[0]):
-        if all(e == 0 for e in S.row(i)) and i not in known:
-            known[i] = sp.Integer(0)
-    return ElasticRows(H, S, D, Mi, owners, known)
+    # ------------------------------------------------------------ which are needed
+    def reduced_hessian(self, placed, lam) -> Accumulator:
+        """The item's tangent-stiffness blocks for reaction ``lam``, reduced to ``q``."""
+        acc = Accumulator((self.part.nq, self.part.nq))
+        maps = self.part.maps
+        for i, j, blk in self.asm.square_blocks(placed.record.hessian(lam)):
+            left, right = maps[i], maps[j]
+            if left.cols and right.cols:
+                acc.add(left.cols, right.cols, matmul(left.mat.T, blk, right.mat))
+        return acc
 
+    def survives(self, placed) -> bool:
+        """Whether the item's Hessian is non-zero in ``q``, tested numerically at a generic
+        point (the Hessian is linear in the reaction: one unit reaction per row)."""
+        if placed.record.hessian is None:
+            return False
+        maps = [self._numeric_map(b) for b in range(self.asm.nbodies)]
+        for r in range(placed.nrows):
+            unit = sp.zeros(placed.nrows, 1)
+            unit[r] = 1
+            total = np.zeros((self.part.nq, self.part.nq))
+            size = 0.0
+            for i, j, blk in self.asm.square_blocks(placed.record.hessian(unit)):
+                (ci, ti), (cj, tj) = maps[i], maps[j]
+                if not ci or not cj:
+                    continue
+                b = self._numeric(blk)
+                part = ti.T @ b @ tj
+                total[np.ix_(ci, cj)] += part
+                size = max(size, np.abs(ti).max() * np.abs(b).max() * np.abs(tj).max())
+            if size and np.abs(total).max() > 1e-9 * size:
+                return True
+        return False
 
-def constraint_rows(asm: Assembly) -> tuple[sp.Matrix, list[tuple[Placed, int, int]]]:
-    """Holonomic constraint rows J, in definition order."""
-    rows, owners, r = [], [], 0
-    for pl in asm.constraints:
-        rows.append(pl.rows)
-        owners.append((pl, r, pl.nrows))
-        r += pl.nrows
-    J = sp.Matrix.vstack(*rows) if rows else sp.zeros(0, 6 * asm.n)
-    return J, owners
+    @staticmethod
+    def _numeric(m: sp.Matrix) -> np.ndarray:
+        """``m`` at the generic point (the same value for the same symbol everywhere)."""
+        point = generic_point(m.free_symbols)
+        return np.array([float(sp.N(e.xreplace(point), 20)) if e.free_symbols or not
+                         e.is_Rational else float(e) for e in m], dtype=float).reshape(m.shape)
 
+    def _numeric_map(self, b: int) -> tuple[list[int], np.ndarray]:
+        if not hasattr(self, "_maps"):
+            self._maps: dict[int, tuple] = {}
+        if b not in self._maps:
+            m = self.part.maps[b]
+            self._maps[b] = (list(m.cols), self._numeric(m.mat))
+        return self._maps[b]
 
-@dataclass
-class Preload:
-    """Solution of the static problem."""
+    # ------------------------------------------------------------ the elastic forces
+    @cached_property
+    def _generalized_load(self) -> sp.Matrix:
+        """``T^T f`` (nq x 1)."""
+        acc = Accumulator((self.part.nq, 1))
+        for k, f in enumerate(self.asm.load_force):
+            m = self.part.maps[k]
+            if m.cols and any(e != 0 for e in f):
+                acc.add(m.cols, (0,), matmul(m.mat.T, f))
+        return acc.to_matrix(clean=False)
 
-    constraint_forces: sp.Matrix  # lam_c, one per row of J
-    elastic_forces: sp.Matrix  # lam_e, one per row of H
-    determinate: bool
+    @cached_property
+    def _static_system(self):
+        """``(known, unknown, A, rhs)``: the known elastic forces per item, the unknown
+        (item, row) pairs, and ``A lam_u = rhs`` (reduced equilibrium, nq rows)."""
+        nq = self.part.nq
+        known: dict[int, sp.Matrix] = {}
+        unknown: list[tuple[object, int]] = []
+        rhs = -self._generalized_load
+        for pl in self.asm.elastic:
+            rec = pl.record
+            lam = sp.zeros(pl.nrows, 1)
+            red = self.reduced[id(pl)]
+            for r in range(pl.nrows):
+                if r in rec.known:
+                    lam[r] = rec.known[r]
+                elif any(e != 0 for e in rec.stiffness.row(r)):
+                    unknown.append((pl, r))
+            known[id(pl)] = lam
+            if any(e != 0 for e in lam) and red.cols:
+                rhs = rhs - red.dense(nq).T * lam
+        cols = [self.reduced[id(pl)].dense(nq)[r, :].T for pl, r in unknown]
+        A = sp.Matrix.hstack(*cols) if cols else sp.zeros(nq, 0)
+        return known, unknown, A, rhs
 
+    def check_equilibrium(self) -> None:
+        """Raise :class:`StaticEquilibriumError` if no forces of the flexible items balance
+        the static loads (a rank test at a generic point; nothing is solved)."""
+        _, unknown, A, rhs = self._static_system
+        if generic_zero(rhs):
+            return
+        if not unknown:
+            self._unbalanced(rhs)
+        if GenericMatrix(A.row_join(rhs)).rank() > GenericMatrix(A).rank():
+            self._unbalanced_part(A, rhs)
 
-def solve_preload(asm: Assembly, J: sp.Matrix, el: ElasticRows) -> Preload:
-    """Solve ``J^T lam_c + H^T lam_e = -f`` exactly (see module docstring)."""
-    d = 6 * (asm.n - 1)
-    f = asm.load_force[:d, :]
-    Jt = J[:, :d].T
-    Ht = el.H[:, :d].T
-    ne = el.H.shape[0]
-    known_rows = sorted(el.known)
-    unknown_rows = [i for i in range(ne) if i not in el.known]
-    rhs = -f
-    for i in known_rows:
-        if el.known[i] != 0:
-            rhs = rhs - Ht[:, i] * el.known[i]
-    A = Jt.row_join(sp.Matrix.hstack(*[Ht[:, i] for i in unknown_rows])) if unknown_rows else Jt
-    lam_e = sp.zeros(ne, 1)
-    for i in known_rows:
-        lam_e[i] = el.known[i]
-    nc = J.shape[0]
-    if rhs.applyfunc(sp.simplify).is_zero_matrix:
-        return Preload(sp.zeros(nc, 1), lam_e, True)
-    if A.shape[1] == 0:
-        bad = [asm.coordinate_names[i] for i in range(d) if sp.simplify(rhs[i]) != 0]
+    def _unbalanced_part(self, A: sp.Matrix, rhs: sp.Matrix) -> None:
+        """Name the coordinates along which ``rhs`` leaves the range of ``A``."""
+        a = GenericMatrix(A).values()
+        b = GenericMatrix(rhs).values()[:, 0]
+        x, *_ = np.linalg.lstsq(a, b, rcond=None)
+        res = b - a @ x
+        scale = max(np.abs(b).max(), 1e-300)
+        bad = [self.part.names[i] for i in range(len(res)) if abs(res[i]) > 1e-9 * scale]
+        raise StaticEquilibriumError(
+            None, "the static loads are not in equilibrium in the reference configuration: "
+                  f"unbalanced along {', '.join(bad) or 'some coordinate'} (nothing holds the "
+                  "system there)")
+
+    @cached_property
+    def elastic_forces(self) -> dict[int, sp.Matrix]:
+        """``id(Placed) -> lam_e`` (one value per row) of every elastic item."""
+        nq = self.part.nq
+        known, unknown, A, rhs = self._static_system
+        if generic_zero(rhs) or not unknown:
+            if not generic_zero(rhs):
+                self._unbalanced(rhs)
+            return {k: v.copy() for k, v in known.items()}
+        if GenericMatrix(A).rank() == A.cols:
+            rows = GenericMatrix(A).independent_rows()[0]
+            lam_u = solve_exact(A.extract(rows, list(range(A.cols))), rhs.extract(rows, [0]))
+            if GenericMatrix(A.row_join(rhs)).rank() > A.cols:
+                self._unbalanced_part(A, rhs)
+        else:
+            K = Accumulator((nq, nq))
+            by_item: dict[int, list[int]] = {}
+            for pl, r in unknown:
+                by_item.setdefault(id(pl), []).append(r)
+            rows_of = {id(pl): pl for pl in self.asm.elastic}
+            for key, rs in by_item.items():
+                red = self.reduced[key]
+                sub = ReducedRows(red.cols, red.mat.extract(rs, list(range(red.mat.cols))))
+                K.add_congruence(sub, rows_of[key].record.stiffness.extract(rs, rs), sub)
+            Km = K.to_matrix(clean=False)
+            if GenericMatrix(Km).rank() < nq:
+                raise StaticEquilibriumError(
+                    None, "statically indeterminate, and the stiffness of the flexible items "
+                          "does not fix the preloads either (a loaded mechanism, or redundant "
+                          "rigid constraints)")
+            x = solve_exact(Km, rhs)
+            lam_u = sp.zeros(len(unknown), 1)
+            for k, (pl, r) in enumerate(unknown):
+                rows_x = self.reduced[id(pl)].dense(nq) * x
+                lam_u[k] = (pl.record.stiffness.row(r) * rows_x)[0]
+        out = {k: v.copy() for k, v in known.items()}
+        for k, (pl, r) in enumerate(unknown):
+            out[id(pl)][r] = tidy(lam_u[k])
+        return out
+
+    def _unbalanced(self, residual: sp.Matrix) -> None:
+        point = generic_point(residual.free_symbols)
+        vals = [abs(complex(sp.N(e.xreplace(point), 20))) for e in residual]
+        scale = max(vals + [1e-300])
+        bad = [self.part.names[i] for i, v in enumerate(vals) if v > 1e-9 * scale]
         raise StaticEquilibriumError(
             None, "the static loads are not in equilibrium in the reference configuration: "
                   f"unbalanced along {', '.join(bad)} (nothing holds the system there)")
-    syms = A.free_symbols | rhs.free_symbols
-    point = numeric_point(syms)
-    An = to_numeric(A, point)
-    if numeric_rank(An) == A.shape[1]:
-        keep, drop = independent_rows(An)
-        lam = solve_exact(A.extract(keep, list(range(A.shape[1]))), rhs.extract(keep, [0]))
-        if drop:
-            res = A.extract(drop, list(range(A.shape[1]))) * lam - rhs.extract(drop, [0])
-            resn = to_numeric(res, {s: point[s] for s in res.free_symbols if s in point})
-            scale = max(1.0, float(np.abs(to_numeric(rhs, point)).max()))
-            bad = [drop[k] for k in range(len(drop)) if abs(resn[k, 0]) > 1e-8 * scale]
-            if bad:
-                names = [asm.coordinate_names[i] for i in bad]
-                raise StaticEquilibriumError(
-                    None,
-                    "the static loads are not in equilibrium in the reference configuration: "
-                    f"unbalanced along {', '.join(names)} (nothing holds the system there)",
-                )
-        lam_c = lam[:nc, :]
-        for k, i in enumerate(unknown_rows):
-            lam_e[i] = lam[nc + k]
-        return Preload(cancel_matrix(lam_c), cancel_matrix(lam_e), True)
-    # Statically indeterminate: use the stiffness of the flexible items.
-    Hu = el.H.extract(unknown_rows, list(range(d))) if unknown_rows else sp.zeros(0, d)
-    Su = el.S.extract(unknown_rows, unknown_rows) if unknown_rows else sp.zeros(0, 0)
-    Ke = Hu.T * Su * Hu
-    Jd = J[:, :d]
-    kkt = sp.BlockMatrix([[Ke, Jd.T], [Jd, sp.zeros(nc, nc)]]).as_explicit()
-    kkt_rhs = rhs.col_join(sp.zeros(nc, 1))
-    kn = to_numeric(kkt, numeric_point(kkt.free_symbols | syms))
-    if numeric_rank(kn) < kkt.shape[0]:
-        raise StaticEquilibriumError(
-            None,
-            "statically indeterminate, and the stiffness of the flexible items does not fix "
-            "the preloads either (a loaded mechanism, or redundant rigid constraints)",
-        )
-    sol = solve_exact(kkt, kkt_rhs)
-    x = sol[:d, :]
-    lam_c = sol[d:, :]
-    lam_u = Su * Hu * x
-    for k, i in enumerate(unknown_rows):
-        lam_e[i] = lam_u[k]
-    return Preload(cancel_matrix(lam_c), cancel_matrix(lam_e), False)
 
+    # ------------------------------------------------------------ the constraint forces
+    @cached_property
+    def constraint_forces(self) -> dict[int, sp.Matrix]:
+        """``id(Placed) -> lam_c`` of every holonomic constraint item."""
+        asm = self.asm
+        lam_e = self.elastic_forces
+        # generalized force on each body that the constraints must balance: -(f + H^T lam_e)
+        need: dict[int, sp.Matrix] = {k: -f for k, f in enumerate(asm.load_force)}
+        for pl in asm.elastic:
+            lam = lam_e[id(pl)]
+            if all(e == 0 for e in lam):
+                continue
+            for b, blk in pl.blocks.items():
+                need[b] = need[b] - blk.T * lam
+        out: dict[int, sp.Matrix] = {}
+        group_of = {b: g for g, bodies in enumerate(self.part.groups) for b in bodies}
+        cons_of: dict[int, list] = {}
+        for con in asm.constraints:
+            if con.blocks:
+                cons_of.setdefault(group_of[next(iter(con.blocks))], []).append(con)
+        for g, cons in cons_of.items():
+            bodies = self.part.groups[g]
+            where = {b: i for i, b in enumerate(bodies)}
+            cols, owners = [], []
+            for con in cons:
+                for r in range(con.nrows):
+                    col = sp.zeros(6 * len(bodies), 1)
+                    for b, blk in con.blocks.items():
+                        col[6 * where[b] : 6 * where[b] + 6, 0] = blk[r, :].T
+                    cols.append(col)
+                    owners.append((con, r))
+            Jt = sp.Matrix.hstack(*cols)
+            r_vec = sp.Matrix.vstack(*[need[b] for b in bodies])
+            keep = [k for k, (con, r) in enumerate(owners) if (id(con), r) not in self.dropped]
+            lam = self._solve_columns(Jt, r_vec, keep)
+            for con in cons:
+                out[id(con)] = sp.zeros(con.nrows, 1)
+            for k, (con, r) in enumerate(owners):
+                out[id(con)][r] = tidy(lam[k])
+        return out
 
-def tangent_stiffness(asm: Assembly, J_owners, el: ElasticRows, pre: Preload) -> sp.Matrix:
-    """EoM's tangent stiffness from the preloads (6N x 6N, ground included)."""
-    N = asm.n
-    mtx = sp.zeros(6 * N, 6 * N)
-    for owners, lam_all in ((J_owners, pre.constraint_forces), (el.owners, pre.elastic_forces)):
-        for pl, r0, n in owners:
-            if pl.record.hessian is not None:
-                asm.add_blocks(mtx, pl.record.hessian(lam_all[r0 : r0 + n, :]))
-    return mtx
+    @staticmethod
+    def _solve_columns(Jt: sp.Matrix, r: sp.Matrix, keep: list[int]) -> sp.Matrix:
+        """``Jt lam = r`` with the columns ``keep`` independent; the others (redundant) share
+        the reaction by least norm: ``lam = P (P^T P)^-1 lam_keep``, ``Jt = Jt_keep P^T``."""
+        Jk = Jt.extract(list(range(Jt.rows)), keep)
+        rows = GenericMatrix(Jk).independent_rows()[0]
+        lam_k = solve_exact(Jk.extract(rows, list(range(len(keep)))), r.extract(rows, [0]))
+        if len(keep) == Jt.cols:
+            return lam_k
+        square = Jk.extract(rows, list(range(len(keep))))
+        P = sp.zeros(Jt.cols, len(keep))
+        for k, c in enumerate(keep):
+            P[c, k] = 1
+        for c in range(Jt.cols):
+            if c not in keep:
+                P[c, :] = solve_exact(square, Jt.extract(rows, [c])).T
+        return P * solve_exact(P.T * P, lam_k)

@@ -1,4 +1,4 @@
-"""Constraint elimination by coordinate partitioning.
+"""Constraint elimination by coordinate partitioning, one kinematic group at a time.
 
 EoM removes the constraints with SVD null spaces, which gives a state basis
 with no physical meaning.  Here the orthogonal complement is built by
@@ -8,14 +8,19 @@ bodies' own coordinates (or given as linear combinations of them), and ::
     p = T q,   [J; C_q] T = [0; I]
 
 so the dependent coordinates are solved from the constraint equations ``J p =
-0`` exactly.  The same is done at velocity level for nonholonomic constraints
-(``q' = R q + S v``).  Rank decisions are numeric at a generic point; the
-solves are exact.
+0`` exactly.  Bodies joined by constraints form a *kinematic group*; ``J`` is
+block diagonal over the groups, so each group is partitioned and solved on its
+own, and ``T`` is kept as one small block per body (:class:`Partition`).  The
+same is done at velocity level for nonholonomic constraints
+(``q' = R q + S v``).  Rank decisions are made at a generic point
+(:mod:`.generic`); the solves are exact.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -23,119 +28,240 @@ import sympy as sp
 from ..errors import (
     ContradictoryConstraintError,
     ModelError,
+    ModelWarning,
     NoDynamicsError,
     RedundantConstraintError,
+    SingularMassError,
+    UnderconstrainedError,
 )
-from .linalg import (
-    choose_pivot_columns,
-    independent_rows,
-    numeric_point,
-    numeric_rank,
-    solve_exact,
-    to_numeric,
-)
+from .blocks import ReducedRows, matmul
+from .generic import GenericMatrix
+from .linalg import solve_exact
 
 CoordinateSpec = str | tuple[str, dict]
 
-
-def check_independent(rows: sp.Matrix, owners, label: str) -> None:
-    """Raise RedundantConstraintError naming the items whose rows repeat others."""
-    if rows.shape[0] == 0:
-        return
-    a = to_numeric(rows, numeric_point(rows.free_symbols))
-    keep, drop = independent_rows(a)
-    if not drop:
-        return
-    names = []
-    for con, r0, n in owners:
-        if any(r0 <= r < r0 + n for r in drop) and con.name not in names:
-            names.append(con.name)
-    raise RedundantConstraintError(
-        names[0] if len(names) == 1 else None,
-        f"redundant {label}: {', '.join(repr(n) for n in names)} repeat(s) what other "
-        f"constraints already impose ({len(drop)} dependent row(s)); remove or relax them",
-    )
-
-
-def _selection(specs: Sequence[CoordinateSpec], names: list[str], what: str) -> sp.Matrix:
-    rows = []
-    for spec in specs:
-        if isinstance(spec, str):
-            if spec not in names:
-                raise ModelError(None, f"unknown {what} '{spec}' (known: {', '.join(names)})")
-            r = sp.zeros(1, len(names))
-            r[names.index(spec)] = 1
-        else:
-            label, combo = spec
-            r = sp.zeros(1, len(names))
-            for k, c in combo.items():
-                if k not in names:
-                    raise ModelError(None, f"{what} '{label}' uses unknown coordinate '{k}'")
-                r[names.index(k)] = sp.sympify(c)
-        rows.append(r)
-    return sp.Matrix.vstack(*rows) if rows else sp.zeros(0, len(names))
+__all__ = ["CoordinateSpec", "Partition", "check_mass", "partition", "partition_dense"]
 
 
 def spec_name(spec: CoordinateSpec) -> str:
     return spec if isinstance(spec, str) else spec[0]
 
 
-def partition(
-    J: sp.Matrix,
-    names: list[str],
-    preference: list[int],
-    chosen: Sequence[CoordinateSpec] | None = None,
-    what: str = "coordinate",
-) -> tuple[sp.Matrix, list[str]]:
-    """Independent coordinates and the map ``T`` from them to all coordinates.
+def _spec_coords(spec: CoordinateSpec, names: list[str], what: str) -> dict[int, sp.Expr]:
+    """Coordinate index -> coefficient of a chosen coordinate (name or combination)."""
+    if isinstance(spec, str):
+        if spec not in names:
+            raise ModelError(None, f"unknown {what} '{spec}' (known: {', '.join(names)})")
+        return {names.index(spec): sp.Integer(1)}
+    label, combo = spec
+    out = {}
+    for k, c in combo.items():
+        if k not in names:
+            raise ModelError(None, f"{what} '{label}' uses unknown coordinate '{k}'")
+        out[names.index(k)] = sp.sympify(c)
+    return out
+
+
+def redundancy_message(names: list[str], dropped: int, label: str) -> str:
+    return (f"redundant {label}: {', '.join(repr(n) for n in names)} repeat(s) what other "
+            f"constraints already impose ({dropped} dependent row(s)); remove or relax them")
+
+
+@dataclass
+class Partition:
+    """``p = T q`` as one block per body.
+
+    Attributes
+    ----------
+    names : list of str
+        The independent coordinates ``q``.
+    maps : list of ReducedRows
+        Per body, its 6 coordinates in terms of ``q`` (columns: indices in ``q``).
+    groups : list of list of int
+        The kinematic groups: bodies joined by constraints (or chosen coordinates).
+    """
+
+    names: list[str]
+    maps: list[ReducedRows]
+    groups: list[list[int]]
+
+    @property
+    def nq(self) -> int:
+        return len(self.names)
+
+    def rows(self, blocks: dict[int, sp.Matrix], nrows: int) -> ReducedRows:
+        """Rows given per body, in terms of ``q``: ``sum_b blocks[b] T_b``."""
+        parts = [ReducedRows(self.maps[b].cols, matmul(blk, self.maps[b].mat))
+                 for b, blk in blocks.items() if self.maps[b].cols]
+        return ReducedRows.combine(parts, nrows)
+
+    def dense(self) -> sp.Matrix:
+        """The whole ``T`` (6 N x nq)."""
+        return sp.Matrix.vstack(*[m.dense(self.nq) for m in self.maps]) if self.maps else \
+            sp.zeros(0, self.nq)
+
+
+class _Groups:
+    """Union-find over body indices."""
+
+    def __init__(self, n: int):
+        self.parent = list(range(n))
+
+    def find(self, i: int) -> int:
+        while self.parent[i] != i:
+            self.parent[i] = self.parent[self.parent[i]]
+            i = self.parent[i]
+        return i
+
+    def join(self, items) -> None:
+        items = list(items)
+        for a in items[1:]:
+            ra, rb = self.find(items[0]), self.find(a)
+            if ra != rb:
+                self.parent[max(ra, rb)] = min(ra, rb)
+
+
+def partition(asm, preference: list[int], chosen: Sequence[CoordinateSpec] | None = None,
+              ) -> tuple[Partition, list]:
+    """Independent coordinates and, per body, the map from them to its coordinates.
 
     Parameters
     ----------
-    J : Matrix (m x n)
-        Constraint rows (independent).
-    names : list of str
-        Names of the n coordinates.
+    asm : Assembly
     preference : list of int
-        Coordinate indices, most wanted as independent first.
+        Coordinate indices (6 per body), most wanted as independent first.
     chosen : list, optional
         Independent coordinates given by the user: names, or ``(name,
         {coordinate: coefficient})`` linear combinations.
 
     Returns
     -------
-    T : Matrix (n x (n - m))
-    independent : list of str
+    Partition
+    dropped : list of (Placed, row)
+        Constraint rows left out as redundant (only with the system's
+        ``redundant_constraints="least_norm"``).
+
+    Raises
+    ------
+    RedundantConstraintError, ContradictoryConstraintError
     """
-    m, n = J.shape
-    dof = n - m
-    point = numeric_point(J.free_symbols)
-    Jn = to_numeric(J, point)
+    n = asm.nbodies
+    names = asm.coordinate_names
+    groups = _Groups(n)
+    for con in asm.constraints:
+        groups.join(con.blocks)
+    specs = None
     if chosen is not None:
-        chosen = list(chosen)
-        if len(chosen) != dof:
+        specs = [(spec, _spec_coords(spec, names, "coordinate")) for spec in chosen]
+        for _, coords in specs:
+            groups.join({c // 6 for c in coords})
+    members: dict[int, list[int]] = {}
+    for b in range(n):
+        members.setdefault(groups.find(b), []).append(b)
+    rows_of: dict[int, list] = {g: [] for g in members}
+    for con in asm.constraints:
+        if con.blocks:
+            rows_of[groups.find(next(iter(con.blocks)))].append(con)
+
+    rank_of = {c: k for k, c in enumerate(preference)}
+    reduced_J: dict[int, sp.Matrix] = {}
+    dropped: list = []
+    redundant_names: list[str] = []
+    for g, bodies in members.items():
+        J, owners = _group_rows(rows_of[g], bodies)
+        if J.rows:
+            keep, drop = GenericMatrix(J).independent_rows()
+            for r in drop:
+                dropped.append(owners[r])
+                if owners[r][0].name not in redundant_names:
+                    redundant_names.append(owners[r][0].name)
+            if drop:
+                J = J.extract(keep, list(range(J.cols)))
+        reduced_J[g] = J
+    total = 6 * n - sum(J.rows for J in reduced_J.values())
+    if specs is not None and len(specs) != total:
+        raise ContradictoryConstraintError(
+            None, f"{len(specs)} coordinates given, but the system has {total} degrees of freedom")
+    group_T: dict[int, tuple[list[int], sp.Matrix, list[int]]] = {}
+    for g, bodies in members.items():
+        coords = [6 * b + k for b in bodies for k in range(6)]
+        local = {c: i for i, c in enumerate(coords)}
+        J = reduced_J[g]
+        dof = len(coords) - J.rows
+        if specs is None:
+            pref = sorted(coords, key=lambda c: rank_of[c])
+            dep = GenericMatrix(J).pivot_columns([local[c] for c in reversed(pref)]) if J.rows \
+                else []
+            if len(dep) < J.rows:
+                raise RedundantConstraintError(None, "the constraints are rank deficient")
+            ind = [local[c] for c in pref if local[c] not in dep]
+            group_T[g] = (ind, _partition_T(J, ind, dep, len(coords)),
+                          [rank_of[coords[i]] for i in ind])
+            continue
+        mine = [(k, s, cs) for k, (s, cs) in enumerate(specs)
+                if groups.find(next(iter(cs)) // 6) == g]
+        labels = [spec_name(s) for _, s, _ in mine]
+        if len(mine) != dof:
             raise ContradictoryConstraintError(
-                None, f"{len(chosen)} {what}s given, but the system has {dof} degrees of freedom")
-        Csel = _selection(chosen, names, what)
+                None, f"the chosen coordinates {labels} are not independent given the "
+                      f"constraints (the bodies {[asm.bodies[b].name for b in bodies]} "
+                      f"have {dof} degrees of freedom together)")
+        Csel = sp.zeros(len(mine), len(coords))
+        for r, (_, _, cs) in enumerate(mine):
+            for c, coef in cs.items():
+                Csel[r, local[c]] = coef
         full = J.col_join(Csel)
-        fn = to_numeric(full, numeric_point(full.free_symbols))
-        if numeric_rank(fn) < n:
+        if GenericMatrix(full).rank() < len(coords):
             raise ContradictoryConstraintError(
-                None, f"the chosen {what}s {[spec_name(c) for c in chosen]} are not independent "
-                      "given the constraints")
-        if all(isinstance(c, str) for c in chosen):
-            ind = [names.index(c) for c in chosen]
-            dep = [j for j in range(n) if j not in ind]
-            return _partition_T(J, ind, dep, n), [spec_name(c) for c in chosen]
-        rhs = sp.zeros(m, dof).col_join(sp.eye(dof))
-        return solve_exact(full, rhs), [spec_name(c) for c in chosen]
-    if m == 0:
-        ind = list(preference)
-        return _partition_T(J, ind, [], n), [names[j] for j in ind]
-    dep = choose_pivot_columns(Jn, list(reversed(preference)))
-    if len(dep) < m:
-        raise RedundantConstraintError(None, "the constraints are rank deficient")
-    ind = [j for j in preference if j not in dep]
-    return _partition_T(J, ind, dep, n), [names[j] for j in ind]
+                None, f"the chosen coordinates {labels} are not independent given the "
+                      "constraints")
+        if all(isinstance(s, str) for _, s, _ in mine):
+            ind = [next(local[c] for c in cs) for _, _, cs in mine]
+            T = _partition_T(J, ind, [i for i in range(len(coords)) if i not in ind],
+                             len(coords))
+        else:
+            ind = list(range(dof))
+            T = solve_exact(full, sp.zeros(J.rows, dof).col_join(sp.eye(dof)))
+        group_T[g] = (ind, T, [k for k, _, _ in mine])
+    if redundant_names:
+        message = redundancy_message(redundant_names, len(dropped), "constraints")
+        if asm.system.redundant_constraints != "least_norm":
+            raise RedundantConstraintError(
+                redundant_names[0] if len(redundant_names) == 1 else None, message)
+        warnings.warn(f"{message}; accepted (redundant_constraints='least_norm'): their "
+                      "reactions are shared by least norm", ModelWarning, stacklevel=3)
+
+    # number the independent coordinates: by preference (default) or the user's order
+    keys = sorted((key, g, k) for g, (_, _, ks) in group_T.items() for k, key in enumerate(ks))
+    position = {(g, k): q for q, (_, g, k) in enumerate(keys)}
+    q_names = [None] * len(keys)
+    maps: list[ReducedRows | None] = [None] * n
+    for g, bodies in members.items():
+        ind, T, _ = group_T[g]
+        cols = tuple(position[(g, k)] for k in range(T.cols))
+        coords = [6 * b + k for b in bodies for k in range(6)]
+        for k in range(T.cols):
+            if specs is None:
+                q_names[cols[k]] = names[coords[ind[k]]]
+        for i, b in enumerate(bodies):
+            maps[b] = ReducedRows(cols, T[6 * i : 6 * i + 6, :])
+    if specs is not None:
+        q_names = [spec_name(s) for s in chosen]
+    return Partition(q_names, maps, [members[g] for g in sorted(members)]), dropped
+
+
+def _group_rows(cons, bodies: list[int]) -> tuple[sp.Matrix, list]:
+    """Constraint rows of a group over its bodies' coordinates, and (Placed, row) per row."""
+    where = {b: i for i, b in enumerate(bodies)}
+    blocks, owners = [], []
+    for con in cons:
+        m = sp.zeros(con.nrows, 6 * len(bodies))
+        for b, blk in con.blocks.items():
+            m[:, 6 * where[b] : 6 * where[b] + 6] = blk
+        blocks.append(m)
+        owners += [(con, r) for r in range(con.nrows)]
+    J = sp.Matrix.vstack(*blocks) if blocks else sp.zeros(0, 6 * len(bodies))
+    return J, owners
 
 
 def _partition_T(J: sp.Matrix, ind: list[int], dep: list[int], n: int) -> sp.Matrix:
@@ -143,22 +269,71 @@ def _partition_T(J: sp.Matrix, ind: list[int], dep: list[int], n: int) -> sp.Mat
     for k, j in enumerate(ind):
         T[j, k] = 1
     if dep:
-        X = solve_exact(J.extract(list(range(J.shape[0])), dep),
-                        -J.extract(list(range(J.shape[0])), ind))
+        rows = list(range(J.rows))
+        X = solve_exact(J.extract(rows, dep), -J.extract(rows, ind))
         for r, j in enumerate(dep):
             T[j, :] = X[r, :]
     return T
 
 
+def partition_dense(J: sp.Matrix, names: list[str], preference: list[int],
+                    chosen: Sequence[CoordinateSpec] | None = None, what: str = "coordinate",
+                    ) -> tuple[sp.Matrix, list[str]]:
+    """Independent coordinates of a small dense system ``J x = 0`` and ``x = T q``
+    (used for the nonholonomic speeds, over the few coordinates ``q``)."""
+    m, n = J.shape
+    dof = n - m
+    if chosen is not None:
+        chosen = list(chosen)
+        if len(chosen) != dof:
+            raise ContradictoryConstraintError(
+                None, f"{len(chosen)} {what}s given, but the system has {dof} degrees of freedom")
+        Csel = sp.zeros(len(chosen), n)
+        for r, spec in enumerate(chosen):
+            for c, coef in _spec_coords(spec, names, what).items():
+                Csel[r, c] = coef
+        full = J.col_join(Csel)
+        if GenericMatrix(full).rank() < n:
+            raise ContradictoryConstraintError(
+                None, f"the chosen {what}s {[spec_name(c) for c in chosen]} are not independent "
+                      "given the constraints")
+        if all(isinstance(c, str) for c in chosen):
+            ind = [names.index(c) for c in chosen]
+            return _partition_T(J, ind, [j for j in range(n) if j not in ind], n), list(chosen)
+        return solve_exact(full, sp.zeros(m, dof).col_join(sp.eye(dof))), \
+            [spec_name(c) for c in chosen]
+    if m == 0:
+        return _partition_T(J, list(preference), [], n), [names[j] for j in preference]
+    dep = GenericMatrix(J).pivot_columns(list(reversed(preference)))
+    if len(dep) < m:
+        raise RedundantConstraintError(None, "the constraints are rank deficient")
+    ind = [j for j in preference if j not in dep]
+    return _partition_T(J, ind, dep, n), [names[j] for j in ind]
+
+
+def check_independent(rows: sp.Matrix, owners, label: str) -> None:
+    """Raise RedundantConstraintError naming the items whose rows repeat others."""
+    if rows.shape[0] == 0:
+        return
+    _, drop = GenericMatrix(rows).independent_rows()
+    if not drop:
+        return
+    names = []
+    for con, r0, n in owners:
+        if any(r0 <= r < r0 + n for r in drop) and con.name not in names:
+            names.append(con.name)
+    raise RedundantConstraintError(names[0] if len(names) == 1 else None,
+                                   redundancy_message(names, len(drop), label))
+
+
 def check_mass(Mq: sp.Matrix, coordinates: list[str], body_of, massless: set[str]) -> None:
     """Raise a clear error if the reduced mass matrix is singular."""
-    from ..errors import SingularMassError, UnderconstrainedError
-
     if Mq.shape[0] == 0:
         raise NoDynamicsError(None, "the system has no degree of freedom")
-    a = to_numeric(Mq, numeric_point(Mq.free_symbols))
-    if numeric_rank(a) == a.shape[0]:
+    gm = GenericMatrix(Mq)
+    if gm.rank() == Mq.shape[0]:
         return
+    a = gm.values()
     w, v = np.linalg.eigh((a + a.T) / 2)
     null = v[:, np.argmin(np.abs(w))]
     k = int(np.argmax(np.abs(null)))
@@ -170,4 +345,8 @@ def check_mass(Mq: sp.Matrix, coordinates: list[str], body_of, massless: set[str
                   "determine: constrain it, or give it mass")
     if a.shape[0] and np.allclose(a, 0):
         raise NoDynamicsError(None, "the system has no mass: nothing to accelerate")
-    raise SingularMassError(body, f"the reduced mass matrix is singular along '{coord}'")
+    hint = ""
+    if coord.endswith(("_roll", "_pitch", "_yaw")):
+        hint = ("; a body with no moment of inertia about that axis needs a constraint on its "
+                "rotation (e.g. a RigidPoint with moments=3, or a slider) or an inertia")
+    raise SingularMassError(body, f"the reduced mass matrix is singular along '{coord}'{hint}")

@@ -1,0 +1,138 @@
+"""Sparse block algebra for the reduction: small dense blocks, scattered sums.
+
+An item touches two or three bodies, and after the constraints are eliminated
+each body's motion depends on the few independent coordinates of its own
+kinematic group.  So every product the derivation needs is a product of small
+dense blocks (an item's rows times the bodies' maps to the coordinates), and
+every reduced matrix is a sum of such blocks scattered into place.  Doing the
+algebra that way, instead of with whole ``6N x 6N`` matrices over one field of
+all the model's symbols, keeps the cost proportional to the size of the model.
+
+Entries are plain SymPy expressions; a final :func:`tidy` per entry puts each
+in a canonical, compact form over its own few symbols.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.polys.matrices import DomainMatrix
+
+from .linalg import field_of, product
+
+__all__ = ["Accumulator", "ReducedRows", "matmul", "tidy"]
+
+
+def matmul(*mats: sp.Matrix) -> sp.Matrix:
+    """Exact product of a chain of small dense matrices.
+
+    Rational matrices are multiplied over the rationals; anything else in the
+    rational-function field of the few symbols (and function atoms such as
+    ``sin(lam)``) of these blocks, so every product entry comes out canonical
+    (a reduced fraction of expanded polynomials) instead of as a growing tree.
+    """
+    shape = (mats[0].rows, mats[-1].cols)
+    if any(0 in m.shape for m in mats):
+        return sp.zeros(*shape)
+    if all(e.is_Rational for m in mats for e in m):
+        out = DomainMatrix.from_Matrix(mats[0]).convert_to(sp.QQ).to_sparse()
+        for m in mats[1:]:
+            out = out * DomainMatrix.from_Matrix(m).convert_to(sp.QQ).to_sparse()
+        return out.to_Matrix()
+    return product(*mats)
+
+
+@dataclass
+class ReducedRows:
+    """Rows in the independent coordinates: ``mat`` over the coordinates ``cols``."""
+
+    cols: tuple[int, ...]
+    mat: sp.Matrix
+
+    @property
+    def nrows(self) -> int:
+        return self.mat.rows
+
+    def scaled(self, factor) -> ReducedRows:
+        return ReducedRows(self.cols, self.mat * factor)
+
+    def dense(self, ncols: int) -> sp.Matrix:
+        """As ``nrows x ncols`` (zeros elsewhere)."""
+        out = sp.zeros(self.mat.rows, ncols)
+        for k, c in enumerate(self.cols):
+            out[:, c] = self.mat[:, k]
+        return out
+
+    @staticmethod
+    def combine(parts: list[ReducedRows], nrows: int) -> ReducedRows:
+        """Sum of row blocks over the union of their coordinates."""
+        cols = sorted({c for p in parts for c in p.cols})
+        where = {c: k for k, c in enumerate(cols)}
+        terms: dict[tuple[int, int], list] = defaultdict(list)
+        for p in parts:
+            for k, c in enumerate(p.cols):
+                for i in range(nrows):
+                    e = p.mat[i, k]
+                    if e != 0:
+                        terms[(i, where[c])].append(e)
+        mat = sp.zeros(nrows, len(cols))
+        for (i, j), ts in terms.items():
+            mat[i, j] = sp.Add(*ts)
+        return ReducedRows(tuple(cols), mat)
+
+
+class Accumulator:
+    """A reduced matrix built as a sum of scattered blocks.
+
+    Parameters
+    ----------
+    shape : (int, int)
+    """
+
+    def __init__(self, shape: tuple[int, int]):
+        self.shape = shape
+        self.terms: dict[tuple[int, int], list] = defaultdict(list)
+
+    def add(self, rows: tuple[int, ...], cols: tuple[int, ...], block: sp.Matrix) -> None:
+        """Add ``block`` at rows ``rows`` and columns ``cols``."""
+        for i, r in enumerate(rows):
+            for j, c in enumerate(cols):
+                e = block[i, j]
+                if e != 0:
+                    self.terms[(r, c)].append(e)
+
+    def add_congruence(self, left: ReducedRows, middle: sp.Matrix, right: ReducedRows) -> None:
+        """Add ``left^T middle right``."""
+        if not left.cols or not right.cols:
+            return
+        self.add(left.cols, right.cols, matmul(left.mat.T, middle, right.mat))
+
+    def to_matrix(self, clean: bool = True) -> sp.Matrix:
+        """The sum, each entry tidied (see :func:`tidy_sum`) when ``clean``."""
+        out = sp.zeros(*self.shape)
+        for (i, j), ts in self.terms.items():
+            out[i, j] = tidy_sum(ts) if clean else sp.Add(*ts)
+        return out
+
+
+def tidy_sum(terms: list) -> sp.Expr:
+    """:func:`tidy` of a sum, added up in the rational-function field of its own atoms."""
+    if all(t.is_Rational for t in terms):
+        return sp.Add(*terms)
+    K, elems, back = field_of(terms)
+    total = K.zero
+    for e in elems:
+        total += e
+    out = K.to_sympy(total)
+    return out.xreplace(back) if back else out
+
+
+def tidy(e: sp.Expr) -> sp.Expr:
+    """A canonical compact form of one entry: a reduced fraction of expanded polynomials
+    in the entry's own symbols and function atoms (``sin(lam)``, ``sqrt(2)``); exact
+    numbers stay as they are."""
+    if e.is_Rational:
+        return e
+    return tidy_sum([e])

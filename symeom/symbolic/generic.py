@@ -1,0 +1,151 @@
+"""Structural decisions at a generic point: ranks, pivots, independent rows.
+
+Which constraints are independent, which coordinates can be dependent, whether
+a static problem is determinate: these are questions about the *structure* of
+matrices whose entries may be symbols.  They are answered at a random
+*rational* point of the symbols, exactly (over the rationals) whenever the
+entries evaluate to rationals there, so that the answer cannot depend on the
+scale of the numbers (a 1e-10 kg mass and a 1e8 N/m spring are as safe as
+ones).  Where irrational constants remain (``sqrt(2)``, ``cos(pi/10)``) the
+matrix is evaluated in floating point, rows and columns are scaled to unit
+size (equilibrated), and ranks use a relative singular-value tolerance.
+
+A random point gives a wrong answer only if it happens to lie on a surface
+where the generic rank drops (probability zero for a continuous draw; with
+the large random denominators used here, negligible).
+"""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import sympy as sp
+from sympy.polys.matrices import DomainMatrix
+
+__all__ = ["GenericMatrix", "generic_point", "generic_zero"]
+
+RTOL = 1e-10
+
+
+def generic_point(symbols, seed: int = 20190101) -> dict:
+    """Random rationals in about [0.7, 1.3] for the symbols, the same for the same names.
+
+    Symbols declared negative get the negated value, so the point respects
+    the sign assumptions of the model.
+    """
+    out = {}
+    for s in sorted(symbols, key=lambda s: s.name):
+        rng = random.Random(f"{seed}:{s.name}")
+        value = sp.Rational(rng.randint(7_000_001, 13_000_000), 10_000_019)
+        out[s] = -value if s.is_negative else value
+    return out
+
+
+class GenericMatrix:
+    """A matrix evaluated at a generic point, exactly where possible.
+
+    Parameters
+    ----------
+    m : sympy.Matrix
+    point : dict, optional
+        Values of the symbols (default: :func:`generic_point` of the matrix's own).
+    """
+
+    def __init__(self, m: sp.Matrix, point: dict | None = None):
+        self.shape = m.shape
+        if point is None:
+            point = generic_point(m.free_symbols)
+        vals = [e.xreplace(point) if e.free_symbols else e for e in m]
+        if all(v.is_Rational for v in vals):
+            self.exact = DomainMatrix([[sp.QQ(int(v.p), int(v.q))
+                                        for v in vals[i * m.cols:(i + 1) * m.cols]]
+                                       for i in range(m.rows)], m.shape, sp.QQ)
+            self.numeric = None
+        else:
+            self.exact = None
+            a = np.array([complex(sp.N(v, 30)).real for v in vals], dtype=float)
+            self.numeric = a.reshape(m.shape) if m.rows and m.cols else np.zeros(m.shape)
+
+    # ------------------------------------------------------------ helpers
+    def _equilibrated(self, a: np.ndarray) -> np.ndarray:
+        a = a.copy()
+        for axis in (1, 0):
+            scale = np.abs(a).max(axis=axis, keepdims=True)
+            scale[scale == 0] = 1.0
+            a = a / scale
+        return a
+
+    @staticmethod
+    def _rank_float(a: np.ndarray) -> int:
+        if a.size == 0:
+            return 0
+        s = np.linalg.svd(a, compute_uv=False)
+        return int(np.sum(s > RTOL * max(s[0], 1e-300))) if s[0] > 0 else 0
+
+    # ------------------------------------------------------------ queries
+    def rank(self) -> int:
+        """Generic rank."""
+        if 0 in self.shape:
+            return 0
+        if self.exact is not None:
+            return self.exact.rank()
+        return self._rank_float(self._equilibrated(self.numeric))
+
+    def pivot_columns(self, order: list[int]) -> list[int]:
+        """Columns taken greedily in ``order`` whenever they raise the rank of those taken."""
+        if 0 in self.shape:
+            return []
+        if self.exact is not None:
+            perm = self.exact.extract(list(range(self.shape[0])), list(order))
+            _, pivots = perm.rref()
+            return [order[k] for k in pivots]
+        a = self._equilibrated(self.numeric)
+        chosen: list[int] = []
+        for j in order:
+            if self._rank_float(a[:, chosen + [j]]) > len(chosen):
+                chosen.append(j)
+                if len(chosen) == self.shape[0]:
+                    break
+        return chosen
+
+    def independent_rows(self) -> tuple[list[int], list[int]]:
+        """Rows split into a maximal independent set (first come, first kept) and the rest."""
+        t = GenericMatrix.__new__(GenericMatrix)
+        t.shape = (self.shape[1], self.shape[0])
+        t.exact = self.exact.transpose() if self.exact is not None else None
+        t.numeric = self.numeric.T if self.numeric is not None else None
+        keep = t.pivot_columns(list(range(self.shape[0])))
+        return keep, [i for i in range(self.shape[0]) if i not in keep]
+
+    def values(self) -> np.ndarray:
+        """The matrix as floats."""
+        if self.exact is not None:
+            return np.array(self.exact.to_Matrix(), dtype=float).reshape(self.shape)
+        return self.numeric
+
+    def is_zero(self) -> bool:
+        """All entries zero at the point (exactly, or to rounding)."""
+        if self.exact is not None:
+            return self.exact.is_zero_matrix
+        return not np.any(self.numeric)
+
+
+def generic_zero(m: sp.Matrix, point: dict | None = None) -> bool:
+    """Whether every entry vanishes at a generic point: exactly where the entries evaluate
+    to rationals, else to rounding relative to the size of each entry's terms."""
+    if point is None:
+        point = generic_point(m.free_symbols)
+    for e in m:
+        if e == 0:
+            continue
+        v = e.xreplace(point) if e.free_symbols else e
+        if v.is_Rational:
+            if v != 0:
+                return False
+            continue
+        terms = sp.Add.make_args(sp.expand(v))
+        size = sum(abs(complex(sp.N(t, 30))) for t in terms)
+        if abs(complex(sp.N(v, 30))) > 1e-12 * max(size, 1e-300):
+            return False
+    return True
