@@ -82,12 +82,14 @@ def test_contradictory_coordinate_choice():
 
 
 def test_underconstrained_massless_body():
-    """A massless node between two springs has a free coordinate with no mass."""
+    """A massless node on a slider that nothing else holds has a free coordinate.
+
+    (A massless node held by a spring is legal: it follows quasi-statically, see
+    tests/test_core_reduction.py.)"""
     s = block_system()
     node = s.add(Body("node", mass=0, location=(0, 0, 2)))
     s.add(RigidPoint("node slider", (node, "ground"), (0, 0, 2), forces=2, moments=3,
                      axis=(0, 0, 1)))
-    s.add(Spring("upper", (node, "block"), ((0, 0, 2), (0, 0, 1)), stiffness=5))
     with pytest.raises(symeom.UnderconstrainedError, match=r"'node'.*massless"):
         symeom.derive(s)
 

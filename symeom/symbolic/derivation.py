@@ -18,11 +18,12 @@ follows the size of the model, not the square of its number of bodies.
 from __future__ import annotations
 
 import time
+import warnings
 from collections.abc import Sequence
 
 import sympy as sp
 
-from ..errors import ModelError
+from ..errors import ModelError, ModelWarning
 from .assembly import (
     COORDINATE_SUFFIXES,
     COORDINATE_UNITS,
@@ -34,6 +35,7 @@ from .assembly import (
 from .blocks import Accumulator, tidy
 from .equations import Equations
 from .linalg import congruence, product, solve_exact
+from .massless import eliminate_massless
 from .preload import Statics
 from .reduction import CoordinateSpec, check_independent, check_mass, partition, partition_dense
 from .system import System
@@ -61,12 +63,18 @@ def derive(
     coordinates : list, optional
         The independent coordinates: names such as ``"chassis_z"`` or
         ``(name, {"front_yaw": 1, "rear_yaw": -1})`` linear combinations.
-        Default: chosen per kinematic group (bodies joined by constraints),
-        preferring bodies with mass, in definition order, and each body's x, y,
-        z, roll, pitch, yaw in that order; the constraints then fix the others.
-        So a pendulum hinged at its pivot gets its bob's ``x`` (the first free
-        coordinate), not the hinge angle: pass ``coordinates=["bob_pitch"]``
-        to use the angle (any independent choice gives the same dynamics).
+        ``"joints"``: hinge angles (``<hinge>_angle``, body 2 relative to body
+        1 about the hinge axis) first, then the bodies' rotations, then their
+        translations.  Default: chosen per kinematic group (bodies joined by
+        constraints), preferring bodies with mass, in definition order, and each
+        body's x, y, z, roll, pitch, yaw in that order; the constraints then fix
+        the others.  So a pendulum hinged at its pivot gets its bob's ``x``
+        (the first free coordinate), not the hinge angle: pass
+        ``coordinates=["bob_pitch"]`` or ``"joints"`` for the angle (any
+        independent choice gives the same dynamics).  A nonholonomic model whose
+        default coordinates would divide by symbolic lever arms (a symbolic
+        bicycle) gets ``"joints"`` instead, with a
+        :class:`~symeom.errors.ModelWarning`.
     speeds : list, optional
         Independent speeds of a nonholonomic system (names ``<coordinate>_dot``
         or combinations of them); default chosen as for ``coordinates``.
@@ -93,6 +101,13 @@ def derive(
     t0 = time.perf_counter()
     asm = assemble(system)
     part, dropped = partition(asm, _preference(asm), coordinates)
+    if coordinates is None and asm.nonholonomic and _divides_by_symbols(part):
+        part, dropped = partition(asm, _preference(asm), "joints")
+        warnings.warn(
+            f"{system.name}: the default coordinates would make the nonholonomic reduction "
+            "divide by symbolic lever arms (slow, and a large result); using "
+            f"coordinates='joints' instead: {part.names}.  Pass coordinates= to choose.",
+            ModelWarning, stacklevel=2)
     q_names = part.names
     nq = part.nq
 
@@ -122,13 +137,28 @@ def derive(
     statics.check_equilibrium()
     _tangent_stiffness(asm, statics, Kq)
 
-    Mq = Mq.to_matrix()
-    massless = {b.name for b in asm.bodies if b.mass == 0}
-    check_mass(Mq, q_names, lambda c: _body_of(asm, c), massless)
-    Cq, Kq = Cq.to_matrix(), Kq.to_matrix()
+    Mq, Cq, Kq = Mq.to_matrix(), Cq.to_matrix(), Kq.to_matrix()
     Fq, Gq = _inputs(asm, part)
+    massless = {b.name for b in asm.bodies if b.mass == 0}
+    body_of = lambda c: _body_of(asm, c)  # noqa: E731
+    quasi = eliminate_massless(Mq, Cq, Kq, Fq, Gq, q_names, bool(asm.nonholonomic), body_of)
+    if quasi is not None:
+        check_mass(quasi.M, [v[: -len("_dot")] for v in quasi.speeds], body_of, massless)
+        q_names, v_names = quasi.coordinates, quasi.speeds
+        M, C, K, F, G, R, S = (quasi.M, quasi.C, quasi.K, quasi.F, quasi.G, quasi.R, quasi.S)
+        # outputs are read in all coordinates: q_all = P q and q_all' = R_all q_all + S_all v
+        if quasi.P.cols == quasi.P.rows:  # first-order coordinates kept: P = I
+            R_all, S_all = R, S
+        else:  # condensed: q_all' = P v
+            R_all, S_all = sp.zeros(quasi.P.rows, quasi.P.rows), quasi.P
+        Cq_out, Cv_out, Ca_out, D_out = _outputs(asm, part, R_all, S_all, convention)
+        Cq_out = product(Cq_out, quasi.P)
+    else:
+        check_mass(Mq, q_names, body_of, massless)
 
-    if asm.nonholonomic:
+    if quasi is not None:
+        pass  # massless coordinates reduced above (not combined with nonholonomic ones)
+    elif asm.nonholonomic:
         nh = [part.rows(c.blocks, c.nrows) for c in asm.nonholonomic]
         A_nh = sp.Matrix.vstack(*[r.dense(nq) for r in nh])
         B_nh = sp.Matrix.vstack(*[part.rows(velocity_rows(asm, c, convention), c.nrows).dense(nq)
@@ -152,7 +182,8 @@ def derive(
         v_names = [f"{q}_dot" for q in q_names]
         M, C, K, F, G = Mq, Cq, Kq, Fq, Gq
 
-    Cq_out, Cv_out, Ca_out, D_out = _outputs(asm, part, R, S, convention)
+    if quasi is None:
+        Cq_out, Cv_out, Ca_out, D_out = _outputs(asm, part, R, S, convention)
 
     eqs = Equations(
         name=system.name,
@@ -174,6 +205,12 @@ def derive(
     eqs._statics = statics
     eqs.derivation_seconds = time.perf_counter() - t0
     return eqs
+
+
+def _divides_by_symbols(part) -> bool:
+    """Whether the dependent coordinates follow from the independent ones through a
+    division by an expression in the symbols."""
+    return any(sp.fraction(e)[1].free_symbols for m in part.maps for e in m.mat if e != 0)
 
 
 def _tangent_stiffness(asm: Assembly, statics: Statics, Kq: Accumulator) -> None:

@@ -23,7 +23,9 @@ import sympy as sp
 from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 
-__all__ = ["cancel_matrix", "congruence", "field_of", "product", "solve_exact"]
+__all__ = [
+    "cancel_matrix", "congruence", "field_of", "product", "solve_blockwise", "solve_exact",
+]
 
 
 def field_of(exprs: list) -> tuple:
@@ -120,3 +122,42 @@ def congruence(T: sp.Matrix, X: sp.Matrix, T2: sp.Matrix | None = None) -> sp.Ma
     """``T^T X T2`` (T2 defaults to T), exact and sparse."""
     T2 = T if T2 is None else T2
     return product(T.T, X, T2)
+
+
+def diagonal_blocks(M: sp.Matrix) -> list[list[int]]:
+    """Index sets of the diagonal blocks of ``M``: connected groups of its non-zero pattern."""
+    n = M.rows
+    parent = list(range(n))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i in range(n):
+        for j in range(n):
+            if i != j and (M[i, j] != 0 or M[j, i] != 0):
+                a, b = find(i), find(j)
+                if a != b:
+                    parent[max(a, b)] = min(a, b)
+    groups: dict[int, list[int]] = {}
+    for i in range(n):
+        groups.setdefault(find(i), []).append(i)
+    return [groups[k] for k in sorted(groups)]
+
+
+def solve_blockwise(M: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
+    """Solve ``M X = B`` block by block over the diagonal blocks of ``M``.
+
+    A mass matrix is usually block diagonal (each kinematic group, each
+    decoupled body), so each block is solved in the small field of its own
+    entries and its rows of ``B``.
+    """
+    X = sp.zeros(M.rows, B.cols)
+    cols = list(range(B.cols))
+    for idx in diagonal_blocks(M):
+        X_b = solve_exact(M.extract(idx, idx), B.extract(idx, cols))
+        for k, i in enumerate(idx):
+            X[i, :] = X_b[k, :]
+    return X

@@ -197,12 +197,20 @@ class Statics:
                 sub = ReducedRows(red.cols, red.mat.extract(rs, list(range(red.mat.cols))))
                 K.add_congruence(sub, rows_of[key].record.stiffness.extract(rs, rs), sub)
             Km = K.to_matrix(clean=False)
-            if GenericMatrix(Km).rank() < nq:
+            gk = GenericMatrix(Km)
+            if gk.rank() < nq and GenericMatrix(Km.row_join(rhs)).rank() > gk.rank():
                 raise StaticEquilibriumError(
                     None, "statically indeterminate, and the stiffness of the flexible items "
                           "does not fix the preloads either (a loaded mechanism, or redundant "
                           "rigid constraints)")
-            x = solve_exact(Km, rhs)
+            # Where some coordinates have no stiffness but carry no load either, any
+            # deflection along them is a solution and the forces are the same for all
+            # (S H x = 0 on the null space of H^T S H): take the one with those at zero.
+            keep = gk.independent_rows()[0]
+            x = sp.zeros(nq, 1)
+            x_keep = solve_exact(Km.extract(keep, keep), rhs.extract(keep, [0]))
+            for k, i in enumerate(keep):
+                x[i] = x_keep[k]
             lam_u = sp.zeros(len(unknown), 1)
             for k, (pl, r) in enumerate(unknown):
                 rows_x = self.reduced[id(pl)].dense(nq) * x

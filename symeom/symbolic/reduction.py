@@ -34,6 +34,7 @@ from ..errors import (
     SingularMassError,
     UnderconstrainedError,
 )
+from .assembly import signal_name
 from .blocks import ReducedRows, matmul
 from .generic import GenericMatrix
 from .linalg import solve_exact
@@ -147,6 +148,10 @@ def partition(asm, preference: list[int], chosen: Sequence[CoordinateSpec] | Non
     """
     n = asm.nbodies
     names = asm.coordinate_names
+    if isinstance(chosen, str):
+        if chosen != "joints":
+            raise ModelError(None, f"coordinates must be a list or 'joints', got {chosen!r}")
+        chosen = joint_coordinates(asm, preference)
     groups = _Groups(n)
     for con in asm.constraints:
         groups.join(con.blocks)
@@ -248,6 +253,73 @@ def partition(asm, preference: list[int], chosen: Sequence[CoordinateSpec] | Non
     if specs is not None:
         q_names = [spec_name(s) for s in chosen]
     return Partition(q_names, maps, [members[g] for g in sorted(members)]), dropped
+
+
+def joint_coordinates(asm, preference: list[int]) -> list[CoordinateSpec]:
+    """Independent coordinates along the joints: hinge angles, body rotations, translations.
+
+    Every hinge (a rigid point with 3 forces and 2 moments) offers the rotation
+    of its second body relative to its first about the hinge axis, named
+    ``<hinge>_angle``; then come the bodies' rotations (roll, pitch, yaw) and
+    then their translations, bodies in the default order.  Candidates are taken
+    greedily, per kinematic group, whenever they are independent of the
+    constraints and of those already taken.  For linkages and vehicles with
+    hinged parts (a bicycle's steer, a pendulum) this keeps the constraint
+    solution simple: the dependent coordinates follow by numeric lever arms
+    instead of by division by symbolic ones.
+    """
+    names = asm.coordinate_names
+    candidates: list[tuple[CoordinateSpec, dict[int, sp.Expr]]] = []
+    for con in asm.constraints:
+        item = con.item
+        if getattr(item, "forces", None) != 3 or getattr(item, "moments", None) != 2:
+            continue
+        axis = item.axis
+        combo: dict[str, sp.Expr] = {}
+        for sign, b in ((1, item.bodies[1]), (-1, item.bodies[0])):
+            k = asm.index(b)
+            if k is None:
+                continue
+            for j in range(3):
+                if axis[j] != 0:
+                    key = names[6 * k + 3 + j]
+                    combo[key] = combo.get(key, 0) + sign * axis[j]
+        combo = {k: v for k, v in combo.items() if v != 0}
+        if combo:
+            spec = (f"{signal_name(item.name)}_angle", combo)
+            candidates.append((spec, _spec_coords(spec, names, "coordinate")))
+    # then the bodies' rotations, then their translations (each in the default order)
+    candidates += [(names[c], {c: sp.Integer(1)}) for c in preference if c % 6 >= 3]
+    candidates += [(names[c], {c: sp.Integer(1)}) for c in preference if c % 6 < 3]
+    groups = _Groups(asm.nbodies)
+    for con in asm.constraints:
+        groups.join(con.blocks)
+    members: dict[int, list[int]] = {}
+    for b in range(asm.nbodies):
+        members.setdefault(groups.find(b), []).append(b)
+    chosen: list[tuple[int, CoordinateSpec]] = []
+    for g, bodies in members.items():
+        cons = [c for c in asm.constraints if c.blocks and groups.find(next(iter(c.blocks))) == g]
+        J, _ = _group_rows(cons, bodies)
+        if J.rows:
+            keep, _ = GenericMatrix(J).independent_rows()
+            J = J.extract(keep, list(range(J.cols)))
+        coords = [6 * b + k for b in bodies for k in range(6)]
+        local = {c: i for i, c in enumerate(coords)}
+        rows = J
+        for order, (spec, cs) in enumerate(candidates):
+            if rows.rows == len(coords):
+                break
+            if not all(c in local for c in cs):
+                continue
+            row = sp.zeros(1, len(coords))
+            for c, coef in cs.items():
+                row[0, local[c]] = coef
+            trial = rows.col_join(row)
+            if GenericMatrix(trial).rank() == trial.rows:
+                rows = trial
+                chosen.append((order, spec))
+    return [spec for _, spec in sorted(chosen, key=lambda t: t[0])]
 
 
 def _group_rows(cons, bodies: list[int]) -> tuple[sp.Matrix, list]:

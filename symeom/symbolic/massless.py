@@ -1,0 +1,118 @@
+"""Massless coordinates: first-order or quasi-static instead of second-order.
+
+A coordinate with no mass of its own (a massless node between a spring and a
+damper, eom_pkg's ``freqdamp``) has no acceleration term; its row of the
+equations of motion is a force balance::
+
+    C_zx v_x + C_zz z' + K_zq q = F_z u + G_z u'        (M_zz = 0, M_zx = 0)
+
+* With damping on it (``C_zz`` non-singular) it is a *first-order* coordinate:
+  ``z' = -C_zz^-1 (C_zx v_x + K_zq q)``, which is the kinematic form
+  ``q' = R q + S v`` with the speeds ``v = x'`` of the massive coordinates only.
+* With only springs on it (``C`` has no entry in its rows and columns) it
+  follows the others quasi-statically, ``z = -K_zz^-1 K_zx x`` (static
+  condensation), and drops out of the coordinates.
+
+Both are exact for a massless coordinate; inputs acting on it directly
+(``F_z``, ``G_z`` non-zero) and a coordinate that is partly damped are refused
+with a clear error.  This is EoM's descriptor reduction (a singular E, index
+one) done symbolically.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from ..errors import ModelError, UnderconstrainedError
+from .generic import GenericMatrix, generic_zero
+from .linalg import product, solve_blockwise
+
+__all__ = ["MasslessReduction", "eliminate_massless"]
+
+
+@dataclass
+class MasslessReduction:
+    """The equations after dealing with massless coordinates.
+
+    ``P`` maps the kept coordinates to all (static condensation, ``q_all = P q``);
+    ``R, S`` are the kinematics ``q' = R q + S v`` (first-order coordinates).
+    """
+
+    coordinates: list[str]
+    speeds: list[str]
+    P: sp.Matrix
+    R: sp.Matrix
+    S: sp.Matrix
+    M: sp.Matrix
+    C: sp.Matrix
+    K: sp.Matrix
+    F: sp.Matrix
+    G: sp.Matrix
+
+
+def _massless_indices(M: sp.Matrix) -> list[int]:
+    return [i for i in range(M.rows) if all(e == 0 for e in M.row(i)) and
+            all(e == 0 for e in M.col(i))]
+
+
+def eliminate_massless(M, C, K, F, G, names: list[str], nonholonomic: bool, body_of
+                       ) -> MasslessReduction | None:
+    """Reduce massless coordinates (see the module docstring); None if there are none.
+
+    ``body_of(coordinate)`` names the body of a coordinate for error messages.
+    """
+    Z = _massless_indices(M)
+    if not Z or len(Z) == M.rows:
+        return None
+    X = [i for i in range(M.rows) if i not in Z]
+    label = ", ".join(repr(names[i]) for i in Z)
+    if nonholonomic:
+        raise ModelError(None, f"massless coordinate(s) {label} together with nonholonomic "
+                               "constraints are not supported: give the body a mass, or "
+                               "constrain the coordinate")
+    every = list(range(M.rows))
+    if not (generic_zero(F.extract(Z, list(range(F.cols)))) and
+            generic_zero(G.extract(Z, list(range(G.cols))))):
+        raise ModelError(None, f"an input acts directly on the massless coordinate(s) {label}: "
+                               "not supported; move the actuator to a body with mass")
+    Czz = C.extract(Z, Z)
+    if GenericMatrix(Czz).rank() == len(Z):
+        # first order: z' = -Czz^-1 (Czx x' + Kz q)
+        rhs = C.extract(Z, X).row_join(K.extract(Z, every))
+        sol = solve_blockwise(Czz, -rhs)
+        Sz, Rz = sol[:, : len(X)], sol[:, len(X):]
+        R, S = sp.zeros(M.rows, M.rows), sp.zeros(M.rows, len(X))
+        for k, i in enumerate(X):
+            S[i, k] = 1
+        for k, i in enumerate(Z):
+            R[i, :] = Rz[k, :]
+            S[i, :] = Sz[k, :]
+        Cxz = C.extract(X, Z)
+        return MasslessReduction(
+            list(names), [f"{names[i]}_dot" for i in X], sp.eye(M.rows), R, S,
+            M.extract(X, X), C.extract(X, X) + product(Cxz, Sz),
+            K.extract(X, every) + product(Cxz, Rz),
+            F.extract(X, list(range(F.cols))), G.extract(X, list(range(G.cols))))
+    if generic_zero(C.extract(Z, every)) and generic_zero(C.extract(every, Z)):
+        Kzz = K.extract(Z, Z)
+        if GenericMatrix(Kzz).rank() < len(Z):
+            free = [names[i] for i in Z if all(e == 0 for e in K.row(i))] or [names[Z[0]]]
+            raise UnderconstrainedError(
+                body_of(free[0]), f"massless body with coordinate '{free[0]}' that neither the "
+                                  "constraints nor any stiffness or damping determine: "
+                                  "constrain it, or give it mass")
+        P = sp.zeros(M.rows, len(X))
+        for k, i in enumerate(X):
+            P[i, k] = 1
+        Pz = solve_blockwise(Kzz, -K.extract(Z, X))
+        for k, i in enumerate(Z):
+            P[i, :] = Pz[k, :]
+        return MasslessReduction(
+            [names[i] for i in X], [f"{names[i]}_dot" for i in X], P,
+            sp.zeros(len(X), len(X)), sp.eye(len(X)),
+            product(P.T, M, P), product(P.T, C, P), product(P.T, K, P),
+            product(P.T, F), product(P.T, G))
+    raise ModelError(None, f"the massless coordinate(s) {label} are damped in some directions "
+                           "only: not supported; give them mass, or damping in every direction")
