@@ -1,0 +1,153 @@
+"""Checks shared by the eom_pkg example tests: symbolic vs numeric, eom_pkg's dc gain and
+preloads, and the independent reference paths (hand-made M, C, K; constrained Lagrangian).
+
+Used by ``test_eom_examples_*.py``::
+
+    from eom_checks import assert_symbolic_equals_numeric, roots_of
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+import sympy as sp
+from eom_reference import reference
+
+import symeom
+from symeom.parameters import to_sympy
+
+MATRICES = ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
+
+
+def assert_symbolic_equals_numeric(sym, num) -> None:
+    """``sym`` (symbolic parameters) with its defaults substituted equals ``num`` exactly:
+    the same coordinates, every matrix (M, C, K, F, G, kinematics and outputs) and
+    every item preload."""
+    assert sym.coordinates == num.coordinates
+    values = {p.symbol: to_sympy(p.default) for p in sym.parameters}
+    for name in MATRICES:
+        diff = getattr(sym, name).xreplace(values) - getattr(num, name)
+        assert diff.applyfunc(sp.simplify).is_zero_matrix, name
+    assert sym.preloads.keys() == num.preloads.keys()
+    for name, pre in sym.preloads.items():
+        diff = pre.xreplace(values) - num.preloads[name]
+        assert diff.applyfunc(sp.simplify).is_zero_matrix, f"preload of {name}"
+
+
+def assert_conventions_equal(a, b) -> None:
+    """Two derivations (``eom`` and ``consistent``) give identical matrices."""
+    assert a.coordinates == b.coordinates
+    for name in MATRICES:
+        assert (getattr(a, name) - getattr(b, name)).applyfunc(sp.simplify).is_zero_matrix, name
+
+
+def roots_of(eqs, **params) -> np.ndarray:
+    """All eigenvalues of the compiled equations, sorted."""
+    return np.sort_complex(eqs.compile().eigenvalues(**params))
+
+
+def generalized_roots(M, C, K) -> np.ndarray:
+    """Roots of ``det(M s^2 + C s + K) = 0`` from hand-made (numeric) matrices, sorted."""
+    M, C, K = (np.atleast_2d(np.asarray(a, dtype=float)) for a in (M, C, K))
+    n = M.shape[0]
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-np.linalg.solve(M, K),
+                                                   -np.linalg.solve(M, C)]])
+    return np.sort_complex(np.linalg.eigvals(A))
+
+
+def assert_same_roots(got, want, rtol=1e-9, atol=1e-9) -> None:
+    """Equal root sets (each paired with its nearest), to ``rtol`` of the largest root."""
+    got, want = np.sort_complex(np.asarray(got)), np.sort_complex(np.asarray(want))
+    assert got.size == want.size, (got, want)
+    scale = max(1.0, float(np.abs(want).max()))
+    left = list(want)
+    for g in got:
+        k = int(np.argmin([abs(g - w) for w in left]))
+        assert abs(g - left[k]) <= rtol * scale + atol, f"{g} not in {want}"
+        left.pop(k)
+
+
+def assert_dc_gain_matches(eqs, example: str, rtol=1e-9) -> None:
+    """eom_pkg's steady-state gain (``cases[0].dc_gain``, rows outputs, columns inputs): a
+    check of the signs and scales of the inputs F and the outputs, which the roots miss."""
+    case = reference(example)["cases"][0]
+    want = np.array(case["dc_gain"]["data"], dtype=float).reshape(case["dc_gain"]["shape"])
+    got = symeom.dc_gain(eqs.compile())
+    np.testing.assert_allclose(got, want, rtol=rtol, atol=1e-12)
+
+
+def reference_preloads(example: str, case: int = 0) -> dict[str, np.ndarray]:
+    """eom_pkg's preloads by item name (springs, links: tension; flex points: per row)."""
+    out = {}
+    for entry in reference(example)["cases"][case]["preloads"]:
+        out[entry["name"]] = np.atleast_1d(np.asarray(entry["preload"], dtype=float))
+    return out
+
+
+def preload_values(eqs) -> dict[str, np.ndarray]:
+    """symeom's item preloads as float arrays."""
+    return {n: np.array(m.evalf(), dtype=float).ravel() for n, m in eqs.preloads.items()}
+
+
+# ---------------------------------------------------------------- constrained Lagrangian
+def _rotation(theta: np.ndarray) -> np.ndarray:
+    """Rotation matrix of the rotation vector ``theta`` (exponential map)."""
+    s = np.array([[0, -theta[2], theta[1]], [theta[2], 0, -theta[0]], [-theta[1], theta[0], 0]])
+    return scipy.linalg.expm(s)
+
+
+def rigid_point(pose: np.ndarray, centre, point) -> np.ndarray:
+    """Where the body point ``point`` (reference position) is at ``pose`` = [x, theta]
+    (centre displacement, rotation vector about the centre)."""
+    centre, point = np.asarray(centre, float), np.asarray(point, float)
+    return centre + pose[:3] + _rotation(pose[3:]) @ (point - centre)
+
+
+def _hessian(f, n: int, h: float = 1e-4) -> np.ndarray:
+    """Central-difference Hessian of a scalar function of n variables at 0."""
+    H = np.zeros((n, n))
+    e = np.eye(n) * h
+    for i in range(n):
+        for j in range(i, n):
+            H[i, j] = H[j, i] = (f(e[i] + e[j]) - f(e[i] - e[j]) - f(-e[i] + e[j])
+                                 + f(-e[i] - e[j])) / (4 * h * h)
+    return H
+
+
+def _gradient(f, n: int, h: float = 1e-6) -> np.ndarray:
+    e = np.eye(n) * h
+    return np.array([(f(e[i]) - f(-e[i])) / (2 * h) for i in range(n)])
+
+
+def constrained_roots(M, potential, constraints, n: int):
+    """Roots of a conservative system with holonomic constraints, linearised at 0.
+
+    An independent numeric path (finite rotations, finite differences): the
+    multipliers ``lam`` solve ``grad V + sum lam_i grad g_i = 0`` by least norm
+    (the limit of equally stiff constraints, EoM's pseudo-inverse when the
+    constraints are redundant); the stiffness is the Hessian of the Lagrangian
+    ``V + sum lam_i g_i`` on the tangent space of the constraints.
+
+    Parameters
+    ----------
+    M : (n, n) array
+        Mass matrix in the coordinates at 0.
+    potential : callable q -> float
+    constraints : list of callable q -> float (zero at q = 0)
+    n : int
+
+    Returns
+    -------
+    roots : ndarray
+        Sorted roots ``+/- sqrt(-eig)`` of the reduced system (zero-length if none).
+    lam : ndarray
+        The multipliers.
+    """
+    G = np.array([_gradient(g, n) for g in constraints]).reshape(len(constraints), n)
+    lam = -np.linalg.pinv(G.T) @ _gradient(potential, n)
+    assert np.allclose(G.T @ lam + _gradient(potential, n), 0, atol=1e-6), "no equilibrium"
+    H = _hessian(potential, n) + sum(li * _hessian(g, n) for li, g in zip(lam, constraints,
+                                                                          strict=True))
+    T = scipy.linalg.null_space(G, rcond=1e-9) if len(constraints) else np.eye(n)
+    Mr, Kr = T.T @ M @ T, T.T @ H @ T
+    return generalized_roots(Mr, np.zeros_like(Mr), Kr), lam
