@@ -91,9 +91,12 @@ def preload_values(eqs) -> dict[str, np.ndarray]:
 
 # ---------------------------------------------------------------- constrained Lagrangian
 def _rotation(theta: np.ndarray) -> np.ndarray:
-    """Rotation matrix of the rotation vector ``theta`` (exponential map)."""
+    """Rotation matrix of the rotation vector ``theta`` (exponential map, Rodrigues)."""
     s = np.array([[0, -theta[2], theta[1]], [theta[2], 0, -theta[0]], [-theta[1], theta[0], 0]])
-    return scipy.linalg.expm(s)
+    a = float(np.linalg.norm(theta))
+    if a < 1e-12:
+        return np.eye(3) + s
+    return np.eye(3) + np.sin(a) / a * s + (1 - np.cos(a)) / a**2 * (s @ s)
 
 
 def rigid_point(pose: np.ndarray, centre, point) -> np.ndarray:
@@ -151,3 +154,19 @@ def constrained_roots(M, potential, constraints, n: int):
     T = scipy.linalg.null_space(G, rcond=1e-9) if len(constraints) else np.eye(n)
     Mr, Kr = T.T @ M @ T, T.T @ H @ T
     return generalized_roots(Mr, np.zeros_like(Mr), Kr), lam
+
+
+def link_pendulum(links, m=5.0, I=2.0, g=9.8, centre=(0.0, 0.0, 0.5)):
+    """Roots and link tensions [N] of a block (mass ``m``, inertia ``I`` about each axis, load
+    ``m g`` along -z at its centre) on rigid links ``(name, block end, ground end)``, by
+    :func:`constrained_roots` with the constraints ``|B_i(pose) - A_i|^2 = L_i^2``; the
+    tension of link i is ``2 lam_i L_i``."""
+    M = np.diag([m, m, m, I, I, I])
+    cons = []
+    for _, a, b in links:
+        L2 = float(np.sum(np.subtract(b, a) ** 2))
+        cons.append(lambda q, a=a, b=b, L2=L2: float(np.sum((rigid_point(q, centre, a)
+                                                             - np.asarray(b)) ** 2)) - L2)
+    roots, lam = constrained_roots(M, lambda q: m * g * q[2], cons, 6)
+    lengths = [np.linalg.norm(np.subtract(b, a)) for _, a, b in links]
+    return roots, 2 * lam * np.array(lengths)
