@@ -209,3 +209,23 @@ def test_codegen_command_and_load_equations(tmp_path):
     out = tmp_path / "out" / "qc.py"
     assert cli_main(["codegen", f"{spec_file}:my_model", "-o", str(out)]) == 0
     assert out.read_text() == module_source(quarter_car())
+
+
+def test_constant_root_of_a_big_integer(tmp_path):
+    """Exact float geometry gives constants such as sqrt(76818920925248711731459628416577);
+    NumPy cannot take np.sqrt of a Python int beyond int64, so they print as their value."""
+    from symeom import Actuator, Body, RigidPoint, Spring, System, derive
+
+    a, b = 0.3840946046262438, 0.7878201215693192
+    s = System("big")
+    s.add(Body("block", mass=1, location=(0, 0, 1)))
+    s.add(RigidPoint("slider", ("block", "ground"), (0, 0, 1), 2, 3, axis=(0, 0, 1)))
+    s.add(Spring("spring", ("block", "ground"), ((0, 0, 1), (0, 0, 0)), stiffness=1))
+    s.add(Actuator("push", ("block", "ground"), ((a, b, 1), (0, 0, 0))))
+    eqs = derive(s)
+    assert any(isinstance(e, sp.Pow) and e.base.is_Integer and e.base > 2**63
+               for e in sp.preorder_traversal(eqs.F[0, 0]))
+    want = 1 / np.sqrt(a * a + b * b + 1)  # the z share of a unit force along the line
+    assert compile_equations(eqs).matrices().F[0, 0] == pytest.approx(want, rel=1e-14)
+    module = _import(write_module(eqs, tmp_path / "big.py"), "gen_big")
+    assert module.matrices().F[0, 0] == pytest.approx(want, rel=1e-14)

@@ -81,6 +81,10 @@ class _Printer(NumPyPrinter):
         return "np." + text[len("numpy.") :] if text.startswith("numpy.") else text
 
     def _print_Pow(self, expr, rational=False):
+        if expr.is_number and expr.is_real and not expr.exp.is_Integer:
+            # a constant root such as sqrt(76818920925248711731459628416577) (exact float
+            # geometry): NumPy cannot take np.sqrt of a Python int beyond int64
+            return repr(float(expr))
         if expr.exp == -1:
             return f"1/{self.parenthesize(expr.base, sp.printing.precedence.PRECEDENCE['Pow'])}"
         return super()._print_Pow(expr, rational=rational)
