@@ -114,8 +114,9 @@ class Wing:
         """Airspeed U [m/s] (the body's forward speed unless given)."""
         U = self.airspeed if self.airspeed is not None else body.velocity[0]
         if U == 0:
-            raise ModelError(self.name, "zero airspeed: the body has no forward speed and no "
-                                        "airspeed is given, so q S / U is undefined")
+            why = ("the given airspeed is 0" if self.airspeed is not None
+                   else "the body has no forward speed and no airspeed is given")
+            raise ModelError(self.name, f"zero airspeed: {why}, so q S / U is undefined")
         return U
 
     def bracket(self) -> sp.Matrix:
