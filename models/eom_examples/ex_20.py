@@ -21,8 +21,7 @@ The input file ignores its first argument (``ARGUMENT = None``).
 from __future__ import annotations
 
 from symeom import Actuator, Body, Load, Parameter, ParameterSet, RigidPoint, Sensor, System
-
-from ._eom import beam
+from symeom.models.eom_examples._eom import beam
 
 ARGUMENT = None
 

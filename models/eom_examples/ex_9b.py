@@ -16,8 +16,7 @@ The input file ignores its first argument (``ARGUMENT = None``).
 from __future__ import annotations
 
 from symeom import ParameterSet, System
-
-from .ex_9 import PARAMETERS, build
+from symeom.models.eom_examples.ex_9 import PARAMETERS, build
 
 ARGUMENT = None
 

@@ -38,8 +38,7 @@ from symeom import (
     System,
     weight,
 )
-
-from ._eom import thin_rod
+from symeom.models.eom_examples._eom import thin_rod
 
 ARGUMENT = None
 
