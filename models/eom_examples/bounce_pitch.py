@@ -14,7 +14,13 @@ The forward speed ``u`` (``ARGUMENT``, eom_pkg's first argument) enters only
 through the chassis velocity.  eom_pkg's dampers act on the body-frame velocity
 ``w = p' + v x theta``, so ``convention="eom"`` adds the terms ``c u theta`` to
 the stiffness and its roots depend on u; a textbook bounce-pitch model (damper
-rate ``z' -/+ a theta'``) does not depend on u.
+rate ``z' -/+ a theta'``) does not depend on u.  Both dampers are tied to
+ground, and for such items symeom's two conventions agree (the relative
+velocity is taken in the moving chassis' axes, which see the road slide by at
+u), so ``convention="consistent"`` has the same speed terms for now.
+
+``b`` defaults to the decimal 1.696 (the file computes 2.885 - 1.189 in floating
+point, 2e-16 away), so that exact results print as short fractions.
 """
 
 from __future__ import annotations
@@ -26,7 +32,7 @@ ARGUMENT = "u"
 PARAMETERS = (
     Parameter("u", 20.0, "m/s", "forward speed"),
     Parameter("a", 1.189, "m", "mass centre to front axle"),
-    Parameter("b", 2.885 - 1.189, "m", "mass centre to rear axle"),
+    Parameter("b", 1.696, "m", "mass centre to rear axle (2.885 - a)"),
     Parameter("kf", 35000.0, "N/m", "front suspension stiffness"),
     Parameter("kr", 38000.0, "N/m", "rear suspension stiffness"),
     Parameter("cf", 1000.0, "N s/m", "front suspension damping"),

@@ -36,8 +36,7 @@ from symeom import (
     Sensor,
     System,
 )
-
-from ._eom import beam
+from symeom.models.eom_examples._eom import beam
 
 ARGUMENT = None
 

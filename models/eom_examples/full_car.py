@@ -22,6 +22,9 @@ Quirks of the input file, kept on purpose so that the roots are eom_pkg's:
   the file that no item uses (kept as a parameter, without effect).
 
 The input file ignores its first argument (``ARGUMENT = None``).
+
+``b`` defaults to the decimal 1.696 (the file computes 2.885 - 1.189 in floating
+point, 2e-16 away), so that exact results print as short fractions.
 """
 
 from __future__ import annotations
@@ -32,7 +35,7 @@ ARGUMENT = None
 
 PARAMETERS = (
     Parameter("a", 1.189, "m", "mass centre to front axle"),
-    Parameter("b", 2.885 - 1.189, "m", "mass centre to rear axle"),
+    Parameter("b", 1.696, "m", "mass centre to rear axle (2.885 - a)"),
     Parameter("kf", 35000 / 2, "N/m", "front suspension stiffness (per wheel)"),
     Parameter("kr", 38000 / 2, "N/m", "rear suspension stiffness (per wheel)"),
     Parameter("kfb", 3000.0, "N/m", "anti-roll stiffness (used front and rear)"),

@@ -19,6 +19,9 @@ velocities.  The suspension dampers join bodies that both move at ``u``:
 eom_pkg's body-frame velocities add ``c u (theta_chassis - theta_unsprung)``
 to them (``convention="eom"``, roots depend on u); the relative velocity of
 the attachment points (``convention="consistent"``) has no such term.
+
+``b`` defaults to the decimal 1.696 (the file computes 2.885 - 1.189 in floating
+point, 2e-16 away), so that exact results print as short fractions.
 """
 
 from __future__ import annotations
@@ -42,7 +45,7 @@ ARGUMENT = "u"
 PARAMETERS = (
     Parameter("u", 20.0, "m/s", "forward speed"),
     Parameter("a", 1.189, "m", "mass centre to front axle"),
-    Parameter("b", 2.885 - 1.189, "m", "mass centre to rear axle"),
+    Parameter("b", 1.696, "m", "mass centre to rear axle (2.885 - a)"),
     Parameter("kf", 35000.0, "N/m", "front suspension stiffness (both sides)"),
     Parameter("kr", 38000.0, "N/m", "rear suspension stiffness (both sides)"),
     Parameter("kt", 300000.0, "N/m", "tyre stiffness (both sides)"),

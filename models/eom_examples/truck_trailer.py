@@ -13,8 +13,8 @@ steer angle); sensors: the hitch angle ``gamma`` (twist about z, truck to
 trailer), the yaw rate ``r`` and the body slip angle ``beta`` (gain 1/u).
 
 The argument is the forward speed ``u`` (``ARGUMENT``); ``u = 0`` is rejected,
-as in the input file.  eom_pkg computes ``b = 2.885 - 1.289``; the default
-here is the decimal 1.596.
+as in the input file.  ``b`` defaults to the decimal 1.596 (the file computes
+2.885 - 1.289 in floating point).
 """
 
 from __future__ import annotations
@@ -30,8 +30,7 @@ from symeom import (
     Sensor,
     System,
 )
-
-from .yaw_plane import nonzero_speed
+from symeom.models.eom_examples.yaw_plane import nonzero_speed
 
 ARGUMENT = "u"
 

@@ -14,6 +14,9 @@ acceleration ``a_lat`` in g (gain ``1/g``) and the lateral position ``y``.
 The argument is the forward speed ``u`` (``ARGUMENT``); the input file rejects
 ``u = 0`` and so does this port.  Textbook check: the 2-state single-track
 model in (v, r); the three extra roots are 0 (x, y, heading).
+
+``b`` defaults to the decimal 1.696 (the file computes 2.885 - 1.189 in floating
+point, 2e-16 away), so that exact results print as short fractions.
 """
 
 from __future__ import annotations
@@ -38,7 +41,7 @@ ARGUMENT = "u"
 PARAMETERS = (
     Parameter("u", 20.0, "m/s", "forward speed (non-zero)"),
     Parameter("a", 1.189, "m", "mass centre to front axle"),
-    Parameter("b", 2.885 - 1.189, "m", "mass centre to rear axle"),
+    Parameter("b", 1.696, "m", "mass centre to rear axle (2.885 - a)"),
     Parameter("cf", 80000.0, "N/rad", "front cornering stiffness"),
     Parameter("cr", 80000.0, "N/rad", "rear cornering stiffness"),
     Parameter("m", 16975 / 9.81, "kg", "mass"),
