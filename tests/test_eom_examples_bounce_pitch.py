@@ -14,7 +14,11 @@ body-frame velocity ``w = p' + v x theta``: at a suspension point the rate is
 ``cf u [1, -a] + cr u [1, b]`` on theta.  The dampers are tied to ground here,
 and for items tied to ground symeom's two conventions agree by definition (the
 relative velocity of the attachment points is taken in the frame of the moving
-body, which sees the road slide by at ``u``); see the xfail below.
+body, which sees the road slide by at ``u``: the damper's axis is fixed in
+the chassis and its road end slides along).  The textbook speed-independent
+model is the one of a suspension normal to the road: model it with an
+unsprung body on a slider (eom_pkg's half_car), where the consistent
+convention drops the speed terms and eom's keeps them.
 """
 
 from __future__ import annotations
@@ -98,16 +102,6 @@ def test_consistent_equals_eom_for_dampers_tied_to_ground():
         eom = symeom.derive(example.bounce_pitch(u=u), convention="eom")
         con = symeom.derive(example.bounce_pitch(u=u), convention="consistent")
         assert con.matrices() == eom.matrices()
-
-
-@pytest.mark.xfail(strict=True, reason="needs core: the consistent convention measures a damper "
-                   "tied to ground in the moving body's frame (velocity_rows), so the road "
-                   "sliding under the chassis adds c u theta and the roots depend on u")
-def test_consistent_roots_do_not_depend_on_speed():
-    # the textbook bounce-pitch model: a suspension's rate is z' -/+ a theta' at any speed
-    for u in (10, 20, 30):
-        eqs = symeom.derive(example.bounce_pitch(u=u), convention="consistent")
-        assert_roots_close(nonzero_roots(eqs)[0], _hand_model(u, eom_terms=False))
 
 
 def test_all_symbolic_equals_numeric():

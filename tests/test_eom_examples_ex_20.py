@@ -16,9 +16,8 @@ symmetry) and the hinges.  As a dead load at body two's centre it adds only
 yaw and z columns: a one-way coupling (x and roll are driven, nothing depends
 on them), so the roots do not depend on f.  The preload problem is statically
 indeterminate with unresisted, unloaded directions (x, roll of body two):
-eom_pkg solves it with a pseudo-inverse, symeom's preload solver refuses it
-(StaticEquilibriumError) - xfail (strict) until the core solves it; at f = 0
-there is nothing to solve.
+eom_pkg solves it with a pseudo-inverse; symeom takes the deflection with
+the free directions at zero (the forces are the same for every solution).
 """
 
 from __future__ import annotations
@@ -36,11 +35,6 @@ from eom_reference import assert_roots_match, reference_cases
 
 import symeom
 from symeom.models.eom_examples import ex_20 as example
-
-NEEDS_CORE = pytest.mark.xfail(
-    strict=True, raises=symeom.StaticEquilibriumError,
-    reason="needs core: indeterminate preload whose loads leave out unresisted directions "
-           "(the forces are unique; symeom's solver wants a unique deflection)")
 
 
 def element(EI, L=1.0):
@@ -67,7 +61,6 @@ def unloaded():
     return symeom.derive(example.ex_20(f=0), convention="eom")
 
 
-@NEEDS_CORE
 @pytest.mark.parametrize("case", reference_cases("ex_20"), ids=repr)
 def test_roots_equal_eom_pkg(case):
     assert_roots_match(symeom.derive(example.ex_20(), convention="eom"), case)
@@ -88,7 +81,6 @@ def test_beam_theory_both_conventions(values):
                                                 convention="consistent"))
 
 
-@NEEDS_CORE
 def test_loaded_roots_equal_unloaded(unloaded):
     eqs = symeom.derive(example.ex_20(), convention="eom")
     assert_same_roots(roots_of(eqs), roots_of(unloaded))
@@ -106,7 +98,6 @@ def test_symbolic_equals_numeric_unloaded(unloaded):
     assert_symbolic_equals_numeric(sym, unloaded)
 
 
-@NEEDS_CORE
 def test_all_symbolic_equals_numeric():
     assert_symbolic_equals_numeric(symeom.derive(example.ex_20(symbolic="all"), convention="eom"),
                                    symeom.derive(example.ex_20(), convention="eom"))

@@ -11,8 +11,6 @@ sideways by ``rho_i psi``: ``omega_yaw^2 = sum T_i rho_i^2 / (L I)``.  Moment
 equilibrium (sum T_i x_i = sum T_i y_i = 0) decouples yaw from the swing.  The
 least-norm tensions solve ``sum T_i = m g`` and the two moment equations.
 
-symeom's derivation does not implement ``least_norm`` yet: those tests are
-xfail (strict) until the core does.
 """
 
 from __future__ import annotations
@@ -30,11 +28,6 @@ from eom_checks import (
 
 import symeom
 from symeom.models.eom_examples import ex_9b as example
-
-NEEDS_CORE = pytest.mark.xfail(
-    strict=True, raises=symeom.RedundantConstraintError,
-    reason="needs core: redundant_constraints='least_norm' in derive "
-           "(RedundantConstraintError on 'link 4')")
 
 
 def swing(m=5.0, I=2.0, g=9.8, L=0.25):
@@ -55,7 +48,6 @@ def test_reference_paths_agree():
         np.testing.assert_allclose(T2, T, rtol=1e-6)
 
 
-@NEEDS_CORE
 @pytest.mark.parametrize("values", [{}, {"m": 2.0, "I": 0.5, "g": 12.0}], ids=repr)
 def test_swing_physics_both_conventions(values):
     eqs = symeom.derive(example.ex_9b(**values), convention="eom")
@@ -67,7 +59,6 @@ def test_swing_physics_both_conventions(values):
     assert_conventions_equal(eqs, symeom.derive(example.ex_9b(**values), convention="consistent"))
 
 
-@NEEDS_CORE
 def test_all_symbolic_equals_numeric():
     assert_symbolic_equals_numeric(
         symeom.derive(example.ex_9b(symbolic="all"), convention="eom"),

@@ -125,9 +125,6 @@ def test_symbolic_spring_equals_numeric(eqs):
     assert sp.simplify(sp.diff(sym.C[0, 0], c) - sp.diff(sym.K[0, 0], k)) == 0  # (dell/dq)^2
 
 
-@pytest.mark.xfail(strict=True, raises=TypeError,
-                   reason="needs core: symbolic.linalg.to_numeric lambdifies sqrt of an integer "
-                          "beyond int64 (the float geometry's exact values) and NumPy fails")
 def test_symbolic_masses_and_gravity(eqs):
     sym = symeom.derive(example.four_bar(symbolic=("k", "c", "m1", "m2", "m3", "g")),
                         convention="eom")

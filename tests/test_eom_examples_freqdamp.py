@@ -8,10 +8,9 @@ joins the block to ground.  With ``F`` on the block::
 
 Eliminating y (``y = c s z / (c s + k)``) gives the characteristic polynomial
 ``m c s^3 + (m k + c^2) s^2 + 3 c k s + k^2``: three states, eom_pkg's
--2.0416 +/- 10.009i and -47.917.  symeom refuses the massless body's
-coordinate (UnderconstrainedError: its derivation does not yet eliminate
-massless coordinates that the constraints do not determine): the tests are
-xfail (strict) until the core does.
+-2.0416 +/- 10.009i and -47.917.  symeom keeps the massless node's damped
+coordinate as a first-order coordinate (three states, as eom_pkg's descriptor
+reduction).
 """
 
 from __future__ import annotations
@@ -31,17 +30,11 @@ from eom_reference import assert_roots_match, reference_cases
 import symeom
 from symeom.models.eom_examples import freqdamp as example
 
-NEEDS_CORE = pytest.mark.xfail(
-    strict=True, raises=symeom.UnderconstrainedError,
-    reason="needs core: elimination of a massless body's coordinate that only flexible "
-           "items determine (first-order equation; eom_pkg's singular E)")
-
 
 def cubic(m=1.0, k=100.0, c=2.0):
     return np.roots([m * c, m * k + c * c, 3 * c * k, k * k])
 
 
-@NEEDS_CORE
 @pytest.mark.parametrize("case", reference_cases("freqdamp"), ids=repr)
 def test_roots_equal_eom_pkg(case):
     eqs = symeom.derive(example.freqdamp(), convention="eom")
@@ -49,7 +42,6 @@ def test_roots_equal_eom_pkg(case):
     assert_dc_gain_matches(eqs, "freqdamp")  # 1 / k: at rest the Maxwell damper is slack
 
 
-@NEEDS_CORE
 @pytest.mark.parametrize("values", [{}, {"m": 3.0, "k": 40.0, "c": 7.0}], ids=repr)
 def test_kelvin_voigt_plus_maxwell_both_conventions(values):
     eqs = symeom.derive(example.freqdamp(**values), convention="eom")
@@ -59,7 +51,6 @@ def test_kelvin_voigt_plus_maxwell_both_conventions(values):
                                                 convention="consistent"))
 
 
-@NEEDS_CORE
 def test_all_symbolic_equals_numeric():
     sym = symeom.derive(example.freqdamp(symbolic="all"), convention="eom")
     assert_symbolic_equals_numeric(sym, symeom.derive(example.freqdamp(), convention="eom"))

@@ -72,9 +72,11 @@ def derive(
         (the first free coordinate), not the hinge angle: pass
         ``coordinates=["bob_pitch"]`` or ``"joints"`` for the angle (any
         independent choice gives the same dynamics).  A nonholonomic model whose
-        default coordinates would divide by symbolic lever arms (a symbolic
-        bicycle) gets ``"joints"`` instead, with a
-        :class:`~symeom.errors.ModelWarning`.
+        default coordinates would divide by long symbolic lever arms (a fully
+        symbolic bicycle: more than 15 minutes, against seconds) gets
+        ``"joints"`` instead, with a :class:`~symeom.errors.ModelWarning`; its
+        numeric build keeps the default, so pass ``coordinates=`` where the two
+        must agree.
     speeds : list, optional
         Independent speeds of a nonholonomic system (names ``<coordinate>_dot``
         or combinations of them); default chosen as for ``coordinates``.
@@ -207,10 +209,14 @@ def derive(
     return eqs
 
 
-def _divides_by_symbols(part) -> bool:
-    """Whether the dependent coordinates follow from the independent ones through a
-    division by an expression in the symbols."""
-    return any(sp.fraction(e)[1].free_symbols for m in part.maps for e in m.mat if e != 0)
+def _divides_by_symbols(part, limit: int = 100) -> bool:
+    """Whether the dependent coordinates follow from the independent ones through
+    divisions by expressions in the symbols, in a map of more than ``limit``
+    operations (a symbolic bicycle's 405; a truck-trailer's hitch, 5)."""
+    entries = [e for m in part.maps for e in m.mat if e != 0]
+    if not any(sp.fraction(e)[1].free_symbols for e in entries):
+        return False
+    return sum(sp.count_ops(e) for e in entries) > limit
 
 
 def _tangent_stiffness(asm: Assembly, statics: Statics, Kq: Accumulator) -> None:

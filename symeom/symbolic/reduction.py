@@ -229,12 +229,15 @@ def partition(asm, preference: list[int], chosen: Sequence[CoordinateSpec] | Non
             T = solve_exact(full, sp.zeros(J.rows, dof).col_join(sp.eye(dof)))
         group_T[g] = (ind, T, [k for k, _, _ in mine])
     if redundant_names:
-        message = redundancy_message(redundant_names, len(dropped), "constraints")
         if asm.system.redundant_constraints != "least_norm":
             raise RedundantConstraintError(
-                redundant_names[0] if len(redundant_names) == 1 else None, message)
-        warnings.warn(f"{message}; accepted (redundant_constraints='least_norm'): their "
-                      "reactions are shared by least norm", ModelWarning, stacklevel=3)
+                redundant_names[0] if len(redundant_names) == 1 else None,
+                redundancy_message(redundant_names, len(dropped), "constraints"))
+        warnings.warn(
+            f"{asm.system.name}: redundant constraints accepted as declared "
+            f"(redundant_constraints='least_norm'): {', '.join(map(repr, redundant_names))} "
+            f"repeat(s) what the others impose ({len(dropped)} dependent row(s)); the "
+            "reactions are shared by least norm", ModelWarning, stacklevel=3)
 
     # number the independent coordinates: by preference (default) or the user's order
     keys = sorted((key, g, k) for g, (_, _, ks) in group_T.items() for k, key in enumerate(ks))
