@@ -22,7 +22,7 @@ from sympy.polys.matrices import DomainMatrix
 
 from .linalg import field_of, product
 
-__all__ = ["Accumulator", "ReducedRows", "matmul", "tidy"]
+__all__ = ["Accumulator", "ReducedRows", "matmul", "padded_maps", "tidy"]
 
 
 def matmul(*mats: sp.Matrix) -> sp.Matrix:
@@ -81,6 +81,22 @@ class ReducedRows:
         for (i, j), ts in terms.items():
             mat[i, j] = sp.Add(*ts)
         return ReducedRows(tuple(cols), mat)
+
+
+def padded_maps(maps: list[ReducedRows], bodies) -> tuple[tuple[int, ...], dict]:
+    """The bodies' maps to ``q`` over the union of their coordinates.
+
+    Returns the union ``cols`` and, per body, its map as ``6 x len(cols)``.
+    """
+    cols = tuple(sorted({c for b in bodies for c in maps[b].cols}))
+    where = {c: k for k, c in enumerate(cols)}
+    out = {}
+    for b in bodies:
+        m = sp.zeros(6, len(cols))
+        for k, c in enumerate(maps[b].cols):
+            m[:, where[c]] = maps[b].mat[:, k]
+        out[b] = m
+    return cols, out
 
 
 class Accumulator:

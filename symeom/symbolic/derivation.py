@@ -32,9 +32,9 @@ from .assembly import (
     signal_name,
     velocity_rows,
 )
-from .blocks import Accumulator, tidy
+from .blocks import Accumulator, ReducedRows, padded_maps, tidy
 from .equations import Equations
-from .linalg import congruence, product, solve_exact
+from .linalg import Field, product, solve_exact
 from .massless import eliminate_massless
 from .preload import Statics
 from .reduction import CoordinateSpec, check_independent, check_mass, partition, partition_dense
@@ -115,24 +115,10 @@ def derive(
 
     Mq, Cq, Kq = (Accumulator((nq, nq)) for _ in range(3))
     for k in range(asm.nbodies):
-        T = part.maps[k]
-        if not T.cols:
-            continue
-        mass, mom, V = asm.mass[k], asm.momentum[k], asm.kinematics[k]
-        Mq.add_congruence(T, mass, T)
-        # inertia in the body frame: mass V + momentum on the rates, momentum V on p
-        Cq.add_congruence(T, mass * V + mom, T)
-        Kq.add_congruence(T, mom * V, T)
-    reduced = {id(pl): part.rows(pl.blocks, pl.nrows) for pl in asm.elastic}
+        _add_body(part.maps[k], asm.mass[k], asm.momentum[k], asm.kinematics[k], Mq, Cq, Kq)
+    reduced = {}
     for pl in asm.elastic:
-        H = reduced[id(pl)]
-        rec = pl.record
-        Hv = part.rows(velocity_rows(asm, pl, convention), pl.nrows)
-        Kq.add_congruence(H, rec.stiffness, H)
-        Kq.add_congruence(H, rec.damping, Hv)
-        Cq.add_congruence(H, rec.damping, H)
-        Mq.add_congruence(H, rec.inertance, H)
-        Cq.add_congruence(H, rec.inertance, Hv)
+        reduced[id(pl)] = _add_elastic(part, pl, velocity_rows(asm, pl, convention), Mq, Cq, Kq)
     for i, j, blk in asm.load_stiffness:
         Kq.add_congruence(part.maps[i], blk, part.maps[j])
     statics = Statics(asm, part, reduced, dropped)
@@ -172,13 +158,15 @@ def derive(
         check_independent(A_nh, owners, "constraints")
         qdot = [f"{q}_dot" for q in q_names]
         S, v_names = partition_dense(A_nh, qdot, list(range(nq)), speeds, what="speed")
-        # small dense algebra over the q: exact products in one field (linalg.product)
-        R = -product(_nh_solve_map(A_nh, qdot, v_names), B_nh)
-        MR_C = product(Mq, R) + Cq
-        M = congruence(S, Mq)
-        C = product(S.T, MR_C, S)
-        K = product(S.T, product(MR_C, R) + Kq)
-        F, G = product(S.T, Fq), product(S.T, Gq)
+        # small dense algebra over the q, all in one field (converted once)
+        f = Field(_nh_solve_map(A_nh, qdot, v_names), B_nh, Mq, Cq, Kq, Fq, Gq, S)
+        X, Bn, Md, Cd, Kd, Fd, Gd, Sd = f.dms
+        Rd = -(X * Bn)
+        St = Sd.transpose()
+        MR_C = Md * Rd + Cd
+        R, M = f.matrix(Rd), f.matrix(St * Md * Sd)
+        C, K = f.matrix(St * MR_C * Sd), f.matrix(St * (MR_C * Rd + Kd))
+        F, G = f.matrix(St * Fd), f.matrix(St * Gd)
     else:
         S, R = sp.eye(nq), sp.zeros(nq, nq)
         v_names = [f"{q}_dot" for q in q_names]
@@ -207,6 +195,61 @@ def derive(
     eqs._statics = statics
     eqs.derivation_seconds = time.perf_counter() - t0
     return eqs
+
+
+def _add_body(T, mass, mom, V, Mq: Accumulator, Cq: Accumulator, Kq: Accumulator) -> None:
+    """A body's ``T^T mass T``; in the body frame also ``T^T (mass V + momentum) T`` on the
+    rates and ``T^T momentum V T`` on the coordinates."""
+    if not T.cols:
+        return
+    f = Field(T.mat, mass, mom, V)
+    t, ms, mo, v = f.dms
+    tt = t.transpose()
+    Mq.add(T.cols, T.cols, f.matrix(tt * ms * t))
+    moving = any(e != 0 for e in V) or any(e != 0 for e in mom)
+    if moving:
+        Cq.add(T.cols, T.cols, f.matrix(tt * (ms * v + mo) * t))
+        Kq.add(T.cols, T.cols, f.matrix(tt * (mo * v) * t))
+
+
+def _add_elastic(part, pl, vblocks, Mq: Accumulator, Cq: Accumulator, Kq: Accumulator
+                 ) -> ReducedRows:
+    """A flexible item's ``H^T S H + H^T D Hv`` (stiffness), ``H^T D H + H^T Mi Hv``
+    (damping) and ``H^T Mi H`` (inertance), ``H`` its rows in ``q`` and ``Hv`` the speed
+    terms of its velocity; all in one field.  Returns ``H``."""
+    rec = pl.record
+    bodies = sorted(set(pl.blocks) | set(vblocks))
+    cols, maps = padded_maps(part.maps, bodies)
+    if not cols:
+        return ReducedRows((), sp.zeros(pl.nrows, 0))
+    z = sp.zeros(pl.nrows, 6)
+    mats = [pl.blocks.get(b, z) for b in bodies] + [vblocks.get(b, z) for b in bodies]
+    mats += [maps[b] for b in bodies] + [rec.stiffness, rec.damping, rec.inertance]
+    f = Field(*mats)
+    nb = len(bodies)
+    rows, vrows, tmaps = f.dms[:nb], f.dms[nb : 2 * nb], f.dms[2 * nb : 3 * nb]
+    S, D, Mi = f.dms[3 * nb :]
+    H = rows[0] * tmaps[0]
+    Hv = vrows[0] * tmaps[0]
+    for k in range(1, nb):
+        H = H + rows[k] * tmaps[k]
+        Hv = Hv + vrows[k] * tmaps[k]
+    Ht = H.transpose()
+    has = [any(e != 0 for e in m) for m in (rec.stiffness, rec.damping, rec.inertance)]
+    has_v = any(any(e != 0 for e in m) for m in vblocks.values())
+    if has[0] or (has[1] and has_v):
+        K = Ht * S * H if has[0] else None
+        if has[1] and has_v:
+            K = Ht * D * Hv if K is None else K + Ht * D * Hv
+        Kq.add(cols, cols, f.matrix(K))
+    if has[1] or (has[2] and has_v):
+        C = Ht * D * H if has[1] else None
+        if has[2] and has_v:
+            C = Ht * Mi * Hv if C is None else C + Ht * Mi * Hv
+        Cq.add(cols, cols, f.matrix(C))
+    if has[2]:
+        Mq.add(cols, cols, f.matrix(Ht * Mi * H))
+    return ReducedRows(cols, f.matrix(H))
 
 
 def _divides_by_symbols(part, limit: int = 100) -> bool:

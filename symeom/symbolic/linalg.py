@@ -24,11 +24,12 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 
 __all__ = [
-    "cancel_matrix", "congruence", "field_of", "product", "solve_blockwise", "solve_exact",
+    "Field", "cancel_matrix", "congruence", "field_of", "product", "solve_blockwise",
+    "solve_exact",
 ]
 
 
-def field_of(exprs: list) -> tuple:
+def field_of(exprs: list, field: bool | None = None) -> tuple:
     """``(K, elements, back)``: the field of the expressions' symbols and atoms, the
     expressions as its elements, and the map from generators back to atoms.
 
@@ -54,7 +55,13 @@ def field_of(exprs: list) -> tuple:
                 subs[f] = gens.setdefault(f, sp.Dummy(f"g{len(gens)}"))
     if subs:
         exprs = [e.xreplace(subs) for e in exprs]
-    K, elems = construct_domain(exprs, field=True)
+    # by default a polynomial ring where no entry has a symbolic denominator (products
+    # there need no gcd), else the field of fractions
+    if field is None:
+        field = any(not sp.fraction(e)[1].is_number for e in exprs)
+    K, elems = construct_domain(exprs, field=field)
+    if not field and not K.is_Ring:
+        K, elems = construct_domain(exprs, field=True)
     back = {d: a for a, d in gens.items()}
     return K, elems, back
 
@@ -64,11 +71,14 @@ def _to_expr(K, x, back: dict):
     return e.xreplace(back) if back else e
 
 
-def _domain_matrices(mats: list[sp.Matrix]):
+def _domain_matrices(mats: list[sp.Matrix], field: bool | None = None):
     elems = [e for m in mats for e in m]
-    K, conv, back = field_of(elems)
+    K, conv, back = field_of(elems, field) if elems else (sp.QQ, [], {})
     out, k = [], 0
     for m in mats:
+        if not (m.rows and m.cols):
+            out.append(DomainMatrix.zeros(m.shape, K).to_sparse())
+            continue
         rows = [conv[k + i * m.cols : k + (i + 1) * m.cols] for i in range(m.rows)]
         out.append(DomainMatrix(rows, m.shape, K).to_sparse())
         k += m.rows * m.cols
@@ -80,6 +90,28 @@ def _to_Matrix(dm: DomainMatrix, K, back: dict) -> sp.Matrix:
     for (i, j), x in dm.to_dok().items():
         out[i, j] = _to_expr(K, x, back)
     return out
+
+
+class Field:
+    """Several small matrices converted once into one field, to be multiplied there.
+
+    Converting an expression into a field element costs more than most
+    products in the field, so the matrices an item or a body needs are
+    converted together, once; ``dms`` are their ``DomainMatrix`` forms and
+    :meth:`matrix` turns a result back into a ``sympy.Matrix``.
+    """
+
+    def __init__(self, *mats: sp.Matrix):
+        if all(e.is_Rational for m in mats for e in m):
+            self.K, self.back = sp.QQ, {}
+            self.dms = [DomainMatrix.from_Matrix(m).convert_to(sp.QQ).to_sparse()
+                        if m.rows and m.cols else DomainMatrix.zeros(m.shape, sp.QQ)
+                        for m in mats]
+        else:
+            self.K, self.dms, self.back = _domain_matrices(list(mats))
+
+    def matrix(self, dm: DomainMatrix) -> sp.Matrix:
+        return _to_Matrix(dm, self.K, self.back)
 
 
 def solve_exact(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
@@ -94,7 +126,7 @@ def solve_exact(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
         return sp.zeros(0, B.shape[1])
     if B.shape[1] == 0:
         return sp.zeros(A.shape[1], 0)
-    K, (dA, dB), back = _domain_matrices([A, B])
+    K, (dA, dB), back = _domain_matrices([A, B], field=True)
     return _to_Matrix(dA.lu_solve(dB), K, back)
 
 
@@ -102,7 +134,7 @@ def cancel_matrix(m: sp.Matrix) -> sp.Matrix:
     """Put every entry of ``m`` in canonical rational form (via the field)."""
     if m.shape[0] == 0 or m.shape[1] == 0:
         return m
-    K, (dm,), back = _domain_matrices([m])
+    K, (dm,), back = _domain_matrices([m], field=True)
     return _to_Matrix(dm, K, back)
 
 

@@ -38,9 +38,9 @@ import numpy as np
 import sympy as sp
 
 from ..errors import StaticEquilibriumError
-from .blocks import Accumulator, ReducedRows, matmul, tidy
+from .blocks import Accumulator, ReducedRows, matmul, padded_maps, tidy
 from .generic import GenericMatrix, generic_point, generic_zero
-from .linalg import solve_exact
+from .linalg import Field, solve_exact
 
 __all__ = ["Statics"]
 
@@ -68,11 +68,22 @@ class Statics:
     def reduced_hessian(self, placed, lam) -> Accumulator:
         """The item's tangent-stiffness blocks for reaction ``lam``, reduced to ``q``."""
         acc = Accumulator((self.part.nq, self.part.nq))
-        maps = self.part.maps
+        summed: dict[tuple[int, int], sp.Matrix] = {}
         for i, j, blk in self.asm.square_blocks(placed.record.hessian(lam)):
-            left, right = maps[i], maps[j]
-            if left.cols and right.cols:
-                acc.add(left.cols, right.cols, matmul(left.mat.T, blk, right.mat))
+            if self.part.maps[i].cols and self.part.maps[j].cols:
+                summed[(i, j)] = summed[(i, j)] + blk if (i, j) in summed else blk
+        if not summed:
+            return acc
+        bodies = sorted({b for key in summed for b in key})
+        cols, maps = padded_maps(self.part.maps, bodies)
+        keys = list(summed)
+        f = Field(*[maps[b] for b in bodies], *[summed[k] for k in keys])
+        t = dict(zip(bodies, f.dms[: len(bodies)], strict=True))
+        total = None
+        for (i, j), blk in zip(keys, f.dms[len(bodies):], strict=True):
+            term = t[i].transpose() * blk * t[j]
+            total = term if total is None else total + term
+        acc.add(cols, cols, f.matrix(total))
         return acc
 
     def survives(self, placed) -> bool:
