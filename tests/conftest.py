@@ -1,12 +1,29 @@
-"""Shared fixtures: one quick study run for the study and browser tests."""
+"""Shared fixtures: a private equation cache, one quick study run for the study and browser
+tests."""
 
 from __future__ import annotations
 
 import contextlib
 import io
+import os
 from pathlib import Path
 
 import pytest
+
+
+@pytest.fixture(scope="session", autouse=True)
+def private_equation_cache(tmp_path_factory):
+    """The tests' derived-equation cache lives in a temporary folder, never the user's."""
+    folder = tmp_path_factory.mktemp("symeom-cache")
+    saved = {k: os.environ.get(k) for k in ("SYMEOM_CACHE_DIR", "SYMEOM_CACHE")}
+    os.environ["SYMEOM_CACHE_DIR"] = str(folder)
+    os.environ.pop("SYMEOM_CACHE", None)
+    yield folder
+    for k, v in saved.items():
+        if v is None:
+            os.environ.pop(k, None)
+        else:
+            os.environ[k] = v
 
 
 @pytest.fixture(scope="session")

@@ -3,7 +3,7 @@
 Stages, lowest first (a module may import its own stage and any lower one)::
 
     errors, parameters  <-  items  <-  symbolic  <-  numeric  <-  analysis
-        <-  catalog  <-  studies  <-  cli, __main__
+        <-  catalog, cache  <-  studies  <-  cli, __main__
 
 The top-level ``symeom/__init__.py`` wires the stages together and is exempt.
 Model files (``symeom.models``) sit above everything: they use the public API,
@@ -29,7 +29,7 @@ LAYERS = {
     "symeom.symbolic": 2,
     "symeom.numeric": 3,
     "symeom.analysis": 4,
-    "symeom.catalog": 5,
+    "symeom.catalog": 5, "symeom.cache": 5,
     "symeom.studies": 6,
     "symeom.cli": 7, "symeom.__main__": 7,
     "symeom.models": 8,
