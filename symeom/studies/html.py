@@ -3,14 +3,19 @@
 :class:`HtmlReport` collects headings, paragraphs, tables, figures (embedded as
 base64 PNG and also written next to the report) and equations (MathML from
 :func:`sympy.printing.mathml.mathml`, so a browser renders them without network).
+The math font STIX Two Math (an OpenType font with a ``MATH`` table; see
+``symeom/studies/fonts/README.md``) is embedded as a base64 ``@font-face``, so
+brackets stretch to the height of a matrix in any browser, math fonts installed
+or not.
 """
 
 from __future__ import annotations
 
 import base64
+import functools
 import html
 import io
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -19,13 +24,19 @@ import sympy as sp
 from sympy.printing.mathml import mathml
 
 __all__ = [
+    "MATH_FONT",
     "HtmlReport",
     "figure_png",
     "fmt",
+    "font_face_css",
     "html_table",
     "mathml_equation",
     "readable",
 ]
+
+#: The embedded math font: family name and file (``fonts/`` beside this module).
+MATH_FONT = ("STIX Two Math", Path(__file__).resolve().parent / "fonts" /
+             "STIXTwoMath-Regular.woff")
 
 CSS = """
 body { font-family: Georgia, 'DejaVu Serif', serif; max-width: 1180px; margin: 2em auto;
@@ -39,9 +50,19 @@ caption { caption-side: top; text-align: left; font-style: italic; padding: 4px 
 figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-style: italic; font-size: 0.9em; }
 .math { overflow-x: auto; overflow-y: hidden; margin: 0.6em 0; font-size: 0.75em; }
+math { font-family: 'STIX Two Math', math; }
 .group { display: flex; flex-wrap: wrap; gap: 0 1.5em; }
 .note { background: #f5f5ee; border-left: 4px solid #bb9; padding: 0.4em 0.8em; }
 """
+
+
+@functools.lru_cache(maxsize=1)
+def font_face_css() -> str:
+    """The ``@font-face`` rule of :data:`MATH_FONT`, the font file inlined as base64."""
+    family, path = MATH_FONT
+    data = base64.b64encode(path.read_bytes()).decode("ascii")
+    return (f"@font-face {{ font-family: '{family}'; font-style: normal; font-weight: 400; "
+            f"src: url(data:font/woff;base64,{data}) format('woff'); }}\n")
 
 
 def fmt(x: Any, digits: int = 4) -> str:
@@ -78,12 +99,13 @@ def html_table(header: Sequence[str], rows: Sequence[Sequence[Any]], caption: st
 
 
 def figure_png(fig: Any, path: Path | None = None, dpi: int = 110) -> str:
-    """Base64 PNG of a matplotlib figure (also written to ``path``); closes the figure."""
-    import matplotlib.pyplot as plt
-
+    """Base64 PNG of a matplotlib figure (also written to ``path``); closes a pyplot figure."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
-    plt.close(fig)
+    if getattr(fig.canvas, "manager", None) is not None:  # made with pyplot
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
     data = buf.getvalue()
     if path is not None:
         Path(path).write_bytes(data)
@@ -91,8 +113,17 @@ def figure_png(fig: Any, path: Path | None = None, dpi: int = 110) -> str:
 
 
 def readable(m: sp.Matrix, digits: int = 4) -> sp.Matrix:
-    """Entries expanded, numbers rounded to ``digits`` significant digits."""
-    return m.applyfunc(lambda e: sp.N(sp.expand(e), digits))
+    """Entries expanded, numbers rounded to ``digits`` significant digits.
+
+    Integer-valued numbers print as integers (``2200 u``, not ``2200.0 u``).
+    """
+    def one(e: Any) -> Any:
+        e = sp.N(sp.expand(e), digits)
+        ints = {f: sp.Integer(int(f)) for f in e.atoms(sp.Float)
+                if float(f).is_integer() and abs(float(f)) < 1e15}
+        return e.xreplace(ints) if ints else e
+
+    return m.applyfunc(one)
 
 
 def mathml_equation(lhs: str, expr: Any) -> str:
@@ -113,11 +144,15 @@ class HtmlReport:
         Page title and first heading.
     out : Path, optional
         Folder where figures are also written as PNG files.
+    on_figure : callable, optional
+        Called with the figure's name before each figure is drawn (progress).
     """
 
-    def __init__(self, title: str, out: Path | None = None):
+    def __init__(self, title: str, out: Path | None = None,
+                 on_figure: Callable[[str], None] | None = None):
         self.title = title
         self.out = out
+        self.on_figure = on_figure
         self.parts: list[str] = [f"<h1>{html.escape(title)}</h1>"]
         self.figures: list[Path] = []
 
@@ -142,6 +177,8 @@ class HtmlReport:
 
     def figure(self, fig: Any, name: str, caption: str) -> None:
         """Embed a matplotlib figure; write it to ``out/name.png`` as well."""
+        if self.on_figure is not None:
+            self.on_figure(name)
         path = self.out / f"{name}.png" if self.out is not None else None
         data = figure_png(fig, path)
         if path is not None:
@@ -157,7 +194,8 @@ class HtmlReport:
     def to_html(self) -> str:
         """The complete page."""
         return ("<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
-                f"<title>{html.escape(self.title)}</title><style>{CSS}</style></head><body>"
+                f"<title>{html.escape(self.title)}</title><style>{font_face_css()}{CSS}"
+                "</style></head><body>"
                 + "\n".join(self.parts) + "</body></html>")
 
     def write(self, path: Path) -> Path:

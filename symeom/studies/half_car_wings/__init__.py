@@ -7,7 +7,8 @@
     compute.py        the nine sections' numbers
     figures.py        the study's figures (matplotlib)
     sections.py       the report pages
-    run.py            run_study: compute, CSV files, report.html
+    output.py         the output folder: checked before computing, README.txt
+    run.py            run_study: compute, CSV files, report.html, all at once
 """
 
 from .compute import (
@@ -24,11 +25,13 @@ from .compute import (
 )
 from .configuration import CONFIGURATIONS, CONVENTIONS, Settings, StudyModels, derive_models
 from .numerics import batched_ride, critical_speeds
-from .run import run_study
+from .output import OutputFolderError
+from .run import StudyRun, run_study, study_run
 from .sections import SECTIONS
 
 __all__ = [
-    "CONFIGURATIONS", "CONVENTIONS", "SECTIONS", "Settings", "StudyModels", "StudyResults",
+    "CONFIGURATIONS", "CONVENTIONS", "SECTIONS", "OutputFolderError", "Settings", "StudyModels",
+    "StudyResults", "StudyRun", "study_run",
     "batched_ride", "compute_study", "conventions_study", "critical_speeds", "derive_models",
     "frequency_study", "masses_speeds_study", "optimal_linkage", "orientation_study",
     "ride_study", "run_study", "sensitivity_study", "wing_angle_study",

@@ -69,15 +69,24 @@ def orientation_study(models: StudyModels, settings: Settings) -> dict:
     return {"simulations": sims, "rows": rows}
 
 
-def sensitivity_study(models: StudyModels, settings: Settings) -> dict:
-    """Section 3: critical speed and ride maps over (voff_f, voff_r), hoff = 0.1 m."""
+def sensitivity_study(models: StudyModels, settings: Settings,
+                      progress: Callable[[str], None] | None = None) -> dict:
+    """Section 3: critical speed and ride maps over (voff_f, voff_r), hoff = 0.1 m.
+
+    ``progress`` is called before each part (critical speeds per convention, ride).
+    """
+    say = progress or (lambda text: None)
     v = np.linspace(0.0, settings.voff_max_m, settings.grid_n)
     vf, vr = np.meshgrid(v, v, indexing="ij")
     out: dict[str, Any] = {"voff_m": v, "voff_f": vf, "voff_r": vr}
+    n = vf.size
     for conv in models.wings:
+        say(f"      map: critical speeds of {n} linkages, {conv} convention "
+            f"({settings.speeds_m_s.size} speeds, then bisection)")
         out[f"critical_{conv}"] = critical_speeds(models.wings[conv], settings.speeds_m_s,
                                                   hoff=0.1, voff_f=vf, voff_r=vr)
     num = models.wings["consistent"]
+    say(f"      map: ride RMS of {n} linkages ({settings.n_frequencies} frequencies)")
     ride = batched_ride(num, SPEED_M_S, 5, settings.n_frequencies, hoff=0.1, voff_f=vf,
                         voff_r=vr)
     base = batched_ride(models.nowings["consistent"], SPEED_M_S, 5, settings.n_frequencies)
@@ -184,7 +193,8 @@ def _linkage_numbers(num: Any, x: np.ndarray, settings: Settings) -> dict:
 
 
 def optimal_linkage(models: StudyModels, settings: Settings, sensitivity: dict,
-                    required_m_s: float = 1.2 * SPEED_M_S) -> dict:
+                    required_m_s: float = 1.2 * SPEED_M_S,
+                    progress: Callable[[str], None] | None = None) -> dict:
     """Section 8: minimise a_v at 50 m/s (class 5) s.t. critical speed >= 1.2 x 50 m/s.
 
     SLSQP over ``(voff_f, voff_r)`` in ``[0, 0.04]^2`` m, from configuration C and from
@@ -212,8 +222,10 @@ def optimal_linkage(models: StudyModels, settings: Settings, sensitivity: dict,
         i = np.unravel_index(np.argmin(av), av.shape)
         starts["best feasible map point"] = np.array([sensitivity["voff_f"][i],
                                                       sensitivity["voff_r"][i]])
+    say = progress or (lambda text: None)
     runs = []
     for label, x0 in starts.items():
+        say(f"      SLSQP from {label}")
         res = minimize(objective, x0, method="SLSQP", bounds=[(0.0, 0.04)] * 2,
                        constraints=[{"type": "ineq", "fun": lambda x: 100.0 * margin(x)}],
                        options={"maxiter": settings.opt_maxiter, "ftol": 1e-9, "eps": 1e-5})
@@ -243,7 +255,7 @@ def conventions_study(models: StudyModels, masses_speeds: dict) -> dict:
 
 
 def compute_study(settings: Settings, progress: Callable[[str], None] | None = None,
-                  models: StudyModels | None = None) -> StudyResults:
+                  models: StudyModels | None = None, cache: bool = True) -> StudyResults:
     """Compute every section of the study.
 
     Parameters
@@ -254,6 +266,8 @@ def compute_study(settings: Settings, progress: Callable[[str], None] | None = N
         Called with one line of text per step.
     models : StudyModels, optional
         Already derived models (default: derived here).
+    cache : bool
+        Use the disk cache of derived equations when deriving here.
 
     Returns
     -------
@@ -261,20 +275,20 @@ def compute_study(settings: Settings, progress: Callable[[str], None] | None = N
     """
     say = progress or (lambda text: None)
     t0 = time.perf_counter()
-    models = models or derive_models(say)
+    models = models or derive_models(say, cache=cache)
     res = StudyResults(settings, models, seconds={"derive": time.perf_counter() - t0})
     steps = (
         ("orientation", "wing orientation: road simulations", lambda: orientation_study(
             models, settings)),
         ("sensitivity", f"wing sensitivity: {settings.grid_n}x{settings.grid_n} map",
-         lambda: sensitivity_study(models, settings)),
+         lambda: sensitivity_study(models, settings, say)),
         ("frequency", "frequency responses", lambda: frequency_study(models)),
         ("wing_angles", "wing tilt angles", lambda: wing_angle_study(models, settings)),
         ("masses_speeds", "unsprung masses and speeds", lambda: masses_speeds_study(
             models, settings)),
         ("ride", "ride quality (ISO 2631-1)", lambda: ride_study(models, settings)),
         ("optimum", "optimal linkage (SLSQP)", lambda: optimal_linkage(
-            models, settings, res.sensitivity)),
+            models, settings, res.sensitivity, progress=say)),
         ("conventions", "both conventions", lambda: conventions_study(
             models, res.masses_speeds)),
     )

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from ... import catalog
-from ...symbolic import Equations, derive
+from ...symbolic import Equations
 
 __all__ = ["CONFIGURATIONS", "CONVENTIONS", "PITCH_FACTOR_M_RAD", "Settings", "StudyModels",
            "derive_models"]
@@ -97,7 +97,9 @@ class StudyModels:
     system : System
         Configuration C, all numbers (for the drawing and the item table).
     seconds : dict
-        Derivation and compile times [s].
+        Derivation (or cache load) and compile times [s].
+    cached : dict
+        ``"wings, consistent"`` ... -> True where the equations came from the disk cache.
     """
 
     wings: dict[str, Any]
@@ -105,6 +107,7 @@ class StudyModels:
     equations: dict[tuple[str, str], Equations]
     system: Any
     seconds: dict[str, float]
+    cached: dict[str, bool] = field(default_factory=dict)
 
     def model(self, config: str, convention: str = "consistent") -> tuple[Any, dict[str, float]]:
         """Compiled model and parameter values of a configuration label."""
@@ -115,7 +118,7 @@ class StudyModels:
 
 
 def derive_models(progress: Callable[[str], None] | None = None,
-                  conventions: Iterable[str] = CONVENTIONS) -> StudyModels:
+                  conventions: Iterable[str] = CONVENTIONS, cache: bool = True) -> StudyModels:
     """Derive and compile the half car with and without wings in both conventions.
 
     Parameters
@@ -124,26 +127,37 @@ def derive_models(progress: Callable[[str], None] | None = None,
         Called with a short text per step.
     conventions : iterable of str
         Conventions to derive (the full study needs both).
+    cache : bool
+        Take the equations from the disk cache (:mod:`symeom.cache`) when it holds
+        them, and store them there otherwise.
 
     Returns
     -------
     StudyModels
     """
+    from ...cache import EquationCache, default_cache
+
+    store = default_cache() if cache else EquationCache(enabled=False)
     half_car = catalog.load_model("half_car")
     half_car_wings = catalog.load_model("half_car_wings")
     say = progress or (lambda text: None)
-    wings, nowings, equations, seconds = {}, {}, {}, {}
+    wings, nowings, equations, seconds, cached = {}, {}, {}, {}, {}
     for conv in conventions:
-        for key, system in (("wings", half_car_wings(symbolic=SYMBOLS, mbc=5)),
-                            ("no wings", half_car(symbolic=("u",)))):
+        for key, fn, system in (
+                ("wings", half_car_wings, half_car_wings(symbolic=SYMBOLS, mbc=5)),
+                ("no wings", half_car, half_car(symbolic=("u",)))):
             t0 = time.perf_counter()
-            eqs = derive(system, convention=conv)
+            eqs = store.derive(system, convention=conv, source=fn)
             t1 = time.perf_counter()
             num = eqs.compile()
             seconds[f"{key}, {conv}"] = time.perf_counter() - t0
-            say(f"derived {key} ({conv} convention) in {t1 - t0:.1f} s, "
-                f"compiled in {time.perf_counter() - t1:.1f} s")
+            cached[f"{key}, {conv}"] = store.last == "hit"
+            how = (f"loaded {key} ({conv} convention) from the cache in {t1 - t0:.1f} s "
+                   f"(derived in {eqs.derivation_seconds:.1f} s when stored)"
+                   if store.last == "hit" else
+                   f"derived {key} ({conv} convention) in {t1 - t0:.1f} s")
+            say(f"{how}, compiled in {time.perf_counter() - t1:.1f} s")
             equations[(key, conv)] = eqs
             (wings if key == "wings" else nowings)[conv] = num
     return StudyModels(wings, nowings, equations, half_car_wings(preset="C", symbolic=()),
-                       seconds)
+                       seconds, cached)

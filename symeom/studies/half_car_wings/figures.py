@@ -1,23 +1,22 @@
-"""Figures of the half car with wings study (matplotlib, Agg backend).
+"""Figures of the half car with wings study (matplotlib).
 
 :func:`draw_schematic` draws a side view of a system from its items' geometry (body
 locations, link end points, hinge points, wing locations); the ``plot_*`` functions draw
 the study's results.  Every function returns a :class:`matplotlib.figure.Figure` and
 leaves saving to the caller (:mod:`.sections`).
+
+The figures are made with :class:`~matplotlib.figure.Figure` directly, not through
+``pyplot``: no GUI backend is involved, nothing has to be closed, and a notebook shows
+a returned figure once (pyplot's inline display would show it a second time).
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-import matplotlib
-
-if "inline" not in str(matplotlib.rcParams["backend"]):  # keep a notebook's inline backend
-    matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
 
 __all__ = [
     "draw_schematic",
@@ -102,7 +101,7 @@ def _draw_items(ax: Any, system: Any, labels: bool) -> None:
     for name in bodies:
         if "unsprung" in name:
             x, z = loc[name]
-            ax.add_patch(plt.Rectangle((x - 0.06, z - 0.03), 0.12, 0.06, fc="0.6", ec="k",
+            ax.add_patch(Rectangle((x - 0.06, z - 0.03), 0.12, 0.06, fc="0.6", ec="k",
                                        zorder=5))
             if labels:
                 ax.annotate(name, (x - 0.08, z), ha="right", va="center", fontsize=8)
@@ -138,7 +137,7 @@ def draw_schematic(system: Any) -> Figure:
         Top: the whole car (equal axes); bottom: the front and rear linkages enlarged,
         points A-E as in thesis Figs 5.5-5.6.
     """
-    fig = plt.figure(figsize=(12, 7.2), layout="constrained")
+    fig = Figure(figsize=(12, 7.2), layout="constrained")
     gs = fig.add_gridspec(2, 2, height_ratios=[1, 1.5])
     ax = fig.add_subplot(gs[0, :])
     _draw_items(ax, system, labels=True)
@@ -169,7 +168,8 @@ def draw_schematic(system: Any) -> Figure:
 
 def plot_time_histories(sims: dict[str, dict], title: str) -> Figure:
     """Bounce [m] and pitch [rad] time histories of several configurations."""
-    fig, axes = plt.subplots(2, 1, figsize=(11, 6.5), sharex=True, layout="constrained")
+    fig = Figure(figsize=(11, 6.5), layout="constrained")
+    axes = fig.subplots(2, 1, sharex=True)
     for label, sim in sims.items():
         kw = {"color": COLORS.get(label), "lw": 0.8, "label": label}
         axes[0].plot(sim["t_s"], sim["bounce_m"], **kw)
@@ -197,8 +197,8 @@ def plot_sensitivity_maps(sens: dict, marks: dict[str, tuple[float, float]],
     ]
     panels = [p for p in panels if p[0] in sens]
     rows = (len(panels) + 1) // 2
-    fig, axes = plt.subplots(rows, 2, figsize=(11, 4.5 * rows), layout="constrained",
-                             squeeze=False)
+    fig = Figure(figsize=(11, 4.5 * rows), layout="constrained")
+    axes = fig.subplots(rows, 2, squeeze=False)
     for ax in axes.ravel()[len(panels):]:
         ax.set_visible(False)
     for ax, (key, title, cmap) in zip(axes.ravel(), panels, strict=False):
@@ -232,8 +232,8 @@ def plot_sensitivity_maps(sens: dict, marks: dict[str, tuple[float, float]],
 def plot_frequency_responses(fr: dict) -> Figure:
     """Wheelbase-filtered bounce and pitch magnitude [dB] vs frequency [Hz]."""
     speeds = fr["speeds"]
-    fig, axes = plt.subplots(2, len(speeds), figsize=(13, 6.5), sharex=True, sharey="row",
-                             layout="constrained")
+    fig = Figure(figsize=(13, 6.5), layout="constrained")
+    axes = fig.subplots(2, len(speeds), sharex=True, sharey="row")
     f = fr["frequency_hz"]
     for j, u in enumerate(speeds):
         for i, out in enumerate(("bounce z / road", "pitch (a+b)θ / road")):
@@ -258,8 +258,8 @@ def plot_wing_angles(wa: dict) -> Figure:
     sims = wa["simulations"]
     levels = sorted(sims)
     stall = wa["stall_deg"]
-    fig, axes = plt.subplots(len(levels), 2, figsize=(12, 6.5), sharex=True,
-                             layout="constrained")
+    fig = Figure(figsize=(12, 6.5), layout="constrained")
+    axes = fig.subplots(len(levels), 2, sharex=True)
     for i, level in enumerate(levels):
         for j, side in enumerate(("front", "rear")):
             ax = axes[i, j]
@@ -284,7 +284,8 @@ def plot_wing_angles(wa: dict) -> Figure:
 
 def plot_root_locus(speeds: np.ndarray, loci: dict[str, np.ndarray]) -> Figure:
     """Root loci over speed: all roots, and the body modes enlarged."""
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5), layout="constrained")
+    fig = Figure(figsize=(12, 5), layout="constrained")
+    axes = fig.subplots(1, 2)
     for ax, zoom in zip(axes, (False, True), strict=True):
         for k, (label, eig) in enumerate(loci.items()):
             s = eig.ravel()

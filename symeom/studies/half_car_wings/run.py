@@ -1,19 +1,37 @@
-"""Run the study: compute, write the CSV files and the report into a folder."""
+"""Run the study: compute, write the CSV files and the report into a folder.
+
+The output folder is written all at once: everything goes into a temporary
+folder beside it, which replaces the target only when the report is complete,
+so an interrupted or failed run leaves the target as it was.  The target is
+checked before anything is computed.
+"""
 
 from __future__ import annotations
 
 import csv
+import json
+import os
+import shutil
+import signal
+import sys
+import tempfile
+import threading
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from .compute import StudyResults, compute_study
 from .configuration import Settings
+from .output import MARKER, OutputFolderError, check_output_folder, folder_readme
 
-__all__ = ["run_study", "write_csvs"]
+__all__ = ["OutputFolderError", "StudyRun", "run_study", "study_run", "write_csvs"]
 
 
 def write_csv(path: Path, rows: list[dict]) -> Path:
-    """Write a list of dicts (same keys) as CSV; floats with 8 significant digits."""
+    """Write a list of dicts (same keys) as CSV; floats with 8 significant digits.
+
+    ``inf`` and ``nan`` are written as such (see the folder's ``README.txt``).
+    """
     keys = list(rows[0]) if rows else []
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
@@ -73,37 +91,150 @@ def write_csvs(res: StudyResults, out: Path) -> list[Path]:
     return [write_csv(out / name, rows) for name, rows in files.items()]
 
 
-def run_study(out: str | Path, quick: bool = False, progress: bool = True) -> Path:
+class _InterruptGuard:
+    """Ctrl-C that always stops the run.
+
+    The SIGINT handler records the interrupt before raising ``KeyboardInterrupt``,
+    so an interrupt that some library swallows (one raised inside a weak-reference
+    callback is printed and dropped by Python) still stops the run at the next
+    :meth:`check` (every progress line and figure).  ``deferred`` holds it back
+    while the finished folder is moved into place.
+    """
+
+    def __init__(self) -> None:
+        self.interrupted = False
+        self.deferred = False
+        self._previous = None
+
+    def handler(self, signum, frame) -> None:
+        self.interrupted = True
+        if not self.deferred:
+            raise KeyboardInterrupt
+
+    def check(self) -> None:
+        if self.interrupted and not self.deferred:
+            raise KeyboardInterrupt
+
+    def __enter__(self) -> _InterruptGuard:
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self.handler)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+
+
+def _publish(tmp: Path, out: Path, guard: _InterruptGuard) -> None:
+    """Move the finished ``tmp`` folder to ``out``, replacing an earlier report there."""
+    guard.check()
+    guard.deferred = True
+    try:
+        if out.exists():
+            old = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.old-"))
+            os.rmdir(old)
+            os.rename(out, old)
+            try:
+                os.rename(tmp, out)
+            except BaseException:
+                os.rename(old, out)
+                raise
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.rename(tmp, out)
+    finally:
+        guard.deferred = False
+
+
+@dataclass
+class StudyRun:
+    """What a run produced.
+
+    Attributes
+    ----------
+    path : Path
+        The report file (``out/report.html``).
+    seconds : float
+        Wall time of the run [s].
+    headlines : list of str
+        The headline numbers, one sentence each.
+    results : StudyResults
+        Everything computed.
+    """
+
+    path: Path
+    seconds: float
+    headlines: list[str] = field(default_factory=list)
+    results: StudyResults | None = None
+
+
+def study_run(out: str | Path, quick: bool = False, progress: bool = True,
+              cache: bool = True) -> StudyRun:
+    """Run the study into the folder ``out`` (see :func:`run_study`); details of the run."""
+    from .sections import headlines, render_study
+
+    target = check_output_folder(out)
+    t0 = time.perf_counter()
+
+    with _InterruptGuard() as guard:
+        def say(text: str) -> None:
+            guard.check()
+            if progress:
+                print(f"  {time.perf_counter() - t0:5.1f} s  {text}", flush=True)
+
+        tmp = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.partial-"))
+        try:
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o777 & ~umask)  # mkdtemp makes it private; the report is not
+            say(f"[1/9] deriving the models ({'quick' if quick else 'full'} run; "
+                f"writing to {target})")
+            res = compute_study(Settings.make(quick), say, cache=cache)
+            write_csvs(res, tmp)
+            say("writing figures and report.html")
+            path = render_study(res, tmp, say)
+            seconds = time.perf_counter() - t0
+            lines = headlines(res)
+            (tmp / "README.txt").write_text(folder_readme(res, lines), encoding="utf-8")
+            (tmp / MARKER).write_text(json.dumps({
+                "study": "half-car-wings", "quick": quick, "seconds": round(seconds, 1),
+                "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
+                "symeom": _version()}, indent=1) + "\n", encoding="utf-8")
+            _publish(tmp, target, guard)
+        except BaseException:
+            guard.deferred = True  # a second Ctrl-C must not stop the clean-up
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+    if progress:  # the folder is in place: a late Ctrl-C no longer undoes anything
+        print(f"  {time.perf_counter() - t0:5.1f} s  done", flush=True)
+    return StudyRun(target / path.name, seconds, lines, res)
+
+
+def _version() -> str:
+    return sys.modules["symeom"].__version__
+
+
+def run_study(out: str | Path, quick: bool = False, progress: bool = True,
+              cache: bool = True) -> Path:
     """Run the study and write ``report.html``, figures (PNG) and CSV files into ``out``.
 
     Parameters
     ----------
     out : path
-        Output folder (created).
+        Output folder: created (with its parents), or replaced as a whole if it
+        holds an earlier report of this study; any other non-empty folder or a
+        file is refused before anything is computed (:class:`OutputFolderError`).
+        The folder is written all at once: an interrupted run leaves it unchanged.
     quick : bool
-        Coarser grids (under a minute on two cores).
+        Coarser grids (about half the time of a full run).
     progress : bool
         Print one line per step.
+    cache : bool
+        Use the disk cache of derived equations (:mod:`symeom.cache`).
 
     Returns
     -------
     Path
         The report file.
     """
-    from .sections import render_study
-
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    t0 = time.perf_counter()
-
-    def say(text: str) -> None:
-        if progress:
-            print(f"  {time.perf_counter() - t0:5.1f} s  {text}", flush=True)
-
-    say(f"[1/9] deriving the models ({'quick' if quick else 'full'} run)")
-    res = compute_study(Settings.make(quick), say)
-    write_csvs(res, out)
-    say("writing figures and report.html")
-    path = render_study(res, out)
-    say(f"done in {time.perf_counter() - t0:.1f} s")
-    return path
+    return study_run(out, quick, progress, cache).path

@@ -15,7 +15,7 @@ import sympy as sp
 
 from ..html import HtmlReport, readable
 
-__all__ = ["SECTIONS", "render_study"]
+__all__ = ["FIGURES", "SECTIONS", "headlines", "render_study"]
 
 
 THESIS_B1 = [complex(-12.24, 81.17), complex(-10.08, 81.14), complex(-0.71, 8.25),
@@ -25,10 +25,27 @@ THESIS_B3 = [complex(-9.59, 79.49), complex(-11.74, 79.82), complex(-0.88, 6.22)
 SECTIONS = ("The model", "Wing orientation", "Wing sensitivity", "Frequency responses",
             "Wing tilt angles", "Unsprung masses and speed", "Ride quality",
             "Optimal linkage", "Both conventions")
+#: the report's figures, in order (also written as ``<name>.png``)
+FIGURES = ("model_schematic", "orientation_time", "sensitivity_maps", "frequency_responses",
+           "wing_angles", "root_locus")
+
+
+def _signed(x: float, decimals: int = 1) -> str:
+    """``+1.4``, ``-0.5``, and ``0.0`` rather than ``-0.0``."""
+    text = f"{x:+.{decimals}f}"
+    return text[1:] if float(text) == 0 else text
 
 
 def _pct(new: float, old: float) -> str:
-    return f"{100 * (new / old - 1):+.0f} %"
+    """Relative change in per cent: whole per cent, one decimal below 1 % (never "+0 %")."""
+    change = 100 * (new / old - 1)
+    return f"{_signed(change, 1 if abs(change) < 1 else 0)} %"
+
+
+def _mm(x: float) -> str:
+    """A length [m] in mm with three decimals (``0.000``, never ``1.865e-12``)."""
+    text = f"{1000 * x:.3f}"
+    return "0.000" if float(text) == 0 else text
 
 
 def _upper(eigs: np.ndarray) -> list[complex]:
@@ -165,7 +182,7 @@ def _section_frequency(rep: HtmlReport, res: Any) -> None:
         "wheelbase filter G_f + G_r e^(−jω(a+b)/u) (thesis eq. 4.20), consistent convention, "
         "no wings vs configuration C.  Mean change of configuration C in dB: "
         + "; ".join(f"{b['speed_m_s']:g} m/s, {b['band_hz']} Hz: bounce "
-                    f"{b['bounce_change_db']:+.1f}, pitch {b['pitch_change_db']:+.1f}"
+                    f"{_signed(b['bounce_change_db'])}, pitch {_signed(b['pitch_change_db'])}"
                     for b in fr["bands"])
         + f".  At 50 m/s the wings lower both responses by about "
         f"{-b50[1]['bounce_change_db']:.0f} dB between 1 and 10 Hz (thesis: about 5 dB) and "
@@ -296,12 +313,16 @@ def _section_optimum(rep: HtmlReport, res: Any) -> None:
     cols = ("voff_f_m", "voff_r_m", "ratio_front_rad_m", "ratio_rear_rad_m",
             "critical_speed_m_s", "bounce_rms_m", "pitch_rms_rad", "bounce_acc_wk_m_s2",
             "pitch_acc_we_rad_s2", "a_v_m_s2")
-    header = ("case", "voff_f [m]", "voff_r [m]", "dα/dx front [rad/m]", "dα/dx rear [rad/m]",
+    header = ("case", "voff_f [mm]", "voff_r [mm]", "dα/dx front [rad/m]", "dα/dx rear [rad/m]",
               "critical speed [m/s]", "bounce RMS [m]", "pitch RMS [rad]", "a_wz [m/s²]",
               "a_wθ [rad/s²]", "a_v [m/s²]")
-    rows = [("configuration C",) + tuple(c[k] for k in cols)]
+    def cells(r: dict) -> tuple:
+        return (_mm(r["voff_f_m"]), _mm(r["voff_r_m"])) + tuple(r[k] for k in cols[2:])
+
+    rows = [("configuration C (fails the constraint)" if c["critical_speed_m_s"] <
+             o["required_m_s"] else "configuration C",) + cells(c)]
     rows += [(f"SLSQP from {r['start']}" + ("" if r["feasible"] else " (infeasible)"),)
-             + tuple(r[k] for k in cols) for r in o["runs"]]
+             + cells(r) for r in o["runs"]]
     rows.append(("no wings", "–", "–", "–", "–", "none", nw["bounce_rms_m"],
                  nw["pitch_rms_rad"], nw["bounce_acc_wk_m_s2"], nw["pitch_acc_we_rad_s2"],
                  nw["a_v_m_s2"]))
@@ -310,16 +331,18 @@ def _section_optimum(rep: HtmlReport, res: Any) -> None:
             f"{o['required_m_s']:g} m/s (as the stability margin −max Re(s) ≥ 0 on 1-"
             f"{o['required_m_s']:g} m/s), scipy.optimize SLSQP from configuration C and from "
             "the best feasible point of the map, consistent convention.  Configuration C "
-            f"itself is infeasible (critical speed {c['critical_speed_m_s']:.1f} m/s).  ")
+            f"itself is infeasible (critical speed {c['critical_speed_m_s']:.1f} m/s), so the "
+            "optimum may cost ride quality to gain the critical speed.  ")
     if best is None:
         text += "No feasible point was found."
     else:
-        text += (f"Optimum: voff_f = {1000 * best['voff_f_m']:.2f} mm, voff_r = "
-                 f"{1000 * best['voff_r_m']:.2f} mm (dα/dx = {best['ratio_front_rad_m']:.2f} / "
+        text += (f"Optimum: voff_f = {_mm(best['voff_f_m'])} mm, voff_r = "
+                 f"{_mm(best['voff_r_m'])} mm (dα/dx = {best['ratio_front_rad_m']:.2f} / "
                  f"{best['ratio_rear_rad_m']:.2f} rad/m front / rear), critical speed "
                  f"{best['critical_speed_m_s']:.1f} m/s (the constraint is active), a_v = "
                  f"{best['a_v_m_s2']:.3f} m/s² vs {c['a_v_m_s2']:.3f} m/s² for C "
-                 f"({_pct(best['a_v_m_s2'], c['a_v_m_s2'])}) and {nw['a_v_m_s2']:.3f} m/s² "
+                 f"({_pct(best['a_v_m_s2'], c['a_v_m_s2'])}, but C fails the "
+                 f"{o['required_m_s']:g} m/s constraint) and {nw['a_v_m_s2']:.3f} m/s² "
                  f"without wings.  Compared with C it changes the front sensitivity by "
                  f"{best['ratio_front_rad_m'] - c['ratio_front_rad_m']:+.2f} rad/m and the rear "
                  f"by {best['ratio_rear_rad_m'] - c['ratio_rear_rad_m']:+.2f} rad/m, gains "
@@ -372,25 +395,22 @@ def _section_conventions(rep: HtmlReport, res: Any) -> None:
         rep.equation("K", readable(nw[("no wings", conv)].K))
 
 
-def render_study(res: Any, out: Path) -> Path:
-    """Render :class:`~.compute.StudyResults` into ``out/report.html`` (and PNGs).
-
-    Returns
-    -------
-    Path
-        The report file.
-    """
-    rep = HtmlReport("Half car with linkage-tilted wings: the thesis Chapter 5 study", out)
+def headlines(res: Any) -> list[str]:
+    """The study's headline numbers, one sentence each (report summary and closing lines)."""
     o, r = res.optimum, {x["configuration"]: x for x in res.ride["rows"]}
     crit = {x["configuration"]: x for x in res.masses_speeds["critical"]}
-    mode = "quick (coarse grids)" if res.settings.quick else "full"
-    best = o["best"]
-    rep.paragraph(
-        f"Generated by <code>symeom study half-car-wings</code> ({mode} run, "
-        f"{sum(res.seconds.values()):.0f} s of computing).  Convention: <b>consistent</b> "
-        "unless a table says otherwise; EoM's convention, which reproduces the thesis "
-        "tables, is shown alongside in sections 2, 3, 6, 7 and 9.", escape=False)
-    summary = [
+    best, c = o["best"], o["C"]
+    if best is None:
+        optimum = "The optimiser found no linkage with the required critical speed."
+    else:
+        fails = c["critical_speed_m_s"] < o["required_m_s"]
+        optimum = (
+            f"Optimal linkage with critical speed ≥ {o['required_m_s']:g} m/s: voff_f = "
+            f"{_mm(best['voff_f_m'])} mm, voff_r = {_mm(best['voff_r_m'])} mm, a_v "
+            f"{best['a_v_m_s2']:.3f} m/s² ({_pct(best['a_v_m_s2'], c['a_v_m_s2'])} vs C"
+            + (f", which fails the {o['required_m_s']:g} m/s constraint with "
+               f"{c['critical_speed_m_s']:.2f} m/s" if fails else "") + ").")
+    return [
         "Configuration C critical speed: "
         f"{crit['C']['critical_speed_eom_m_s']:.2f} m/s in EoM's convention (thesis: unstable "
         f"above ~50 m/s), {crit['C']['critical_speed_consistent_m_s']:.2f} m/s in the "
@@ -402,15 +422,50 @@ def render_study(res: Any, out: Path) -> Path:
         f"({_pct(r['C']['a_v_m_s2'], r['no wings']['a_v_m_s2'])}); pitch RMS "
         f"{_pct(r['C']['pitch_rms_rad'], r['no wings']['pitch_rms_rad'])}; A makes it worse "
         f"({_pct(r['A']['a_v_m_s2'], r['no wings']['a_v_m_s2'])}).",
-        (f"Optimal linkage with critical speed ≥ {o['required_m_s']:g} m/s: voff_f = "
-         f"{1000 * best['voff_f_m']:.2f} mm, voff_r = {1000 * best['voff_r_m']:.2f} mm, a_v "
-         f"{best['a_v_m_s2']:.3f} m/s² ({_pct(best['a_v_m_s2'], o['C']['a_v_m_s2'])} vs C)."
-         if best else "The optimiser found no linkage with the required critical speed."),
+        optimum,
         "On a level-5 road the wings of C tilt beyond ±15° (stall) "
         f"{100 * res.wing_angles['rows'][4]['fraction_beyond_stall']:.0f} % (front) of the "
         "time; on level 3 never.",
     ]
-    rep.raw("<ul>" + "".join(f"<li>{html.escape(s)}</li>" for s in summary) + "</ul>")
+
+
+def render_study(res: Any, out: Path, progress: Any = None) -> Path:
+    """Render :class:`~.compute.StudyResults` into ``out/report.html`` (and PNGs).
+
+    Parameters
+    ----------
+    res : StudyResults
+    out : Path
+        Folder of the report and its figures.
+    progress : callable, optional
+        Called with one line of text before each figure is written.
+
+    Returns
+    -------
+    Path
+        The report file.
+    """
+    done: list[str] = []
+
+    def on_figure(name: str) -> None:
+        done.append(name)
+        if progress is not None:
+            progress(f"      figure {len(done)}/{len(FIGURES)}: {name}.png")
+
+    rep = HtmlReport("Half car with linkage-tilted wings: the thesis Chapter 5 study", out,
+                     on_figure=on_figure)
+    mode = "quick (coarse grids)" if res.settings.quick else "full"
+    cached = [k for k, v in getattr(res.models, "cached", {}).items() if v]
+    rep.paragraph(
+        f"Generated by <code>symeom study half-car-wings</code> ({mode} run, "
+        f"{sum(res.seconds.values()):.0f} s of computing"
+        + (", equations from the disk cache" if cached else "") + ").  Convention: "
+        "<b>consistent</b> unless a table says otherwise; EoM's convention, which reproduces "
+        "the thesis tables, is shown alongside in sections 2, 3, 6, 7 and 9.  The numbers "
+        "are also in the CSV files beside this page (SI units; <code>inf</code> = no critical "
+        "speed in the range searched, <code>nan</code> = not computed because unstable; see "
+        "README.txt).", escape=False)
+    rep.raw("<ul>" + "".join(f"<li>{html.escape(s)}</li>" for s in headlines(res)) + "</ul>")
     rep.raw("<p>Sections: " + ", ".join(f"<a href='#s{i}'>{i}. {html.escape(t)}</a>"
                                         for i, t in enumerate(SECTIONS, 1)) + "</p>")
     renderers = (_section_model, _section_orientation, _section_sensitivity,
