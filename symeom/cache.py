@@ -180,6 +180,13 @@ def source_hash(fn: Callable | ModuleType) -> str:
     return h.hexdigest()
 
 
+def _discard(path: Path) -> None:
+    try:
+        path.unlink(missing_ok=True)
+    except OSError:
+        pass
+
+
 @dataclasses.dataclass
 class EquationCache:
     """Derived equations on disk (see the module docstring).
@@ -228,14 +235,14 @@ class EquationCache:
         try:
             with open(path, "rb") as f:
                 entry = pickle.load(f)
-        except FileNotFoundError:
+        except OSError:  # no entry, or no cache folder
             return None
         except Exception:  # unreadable, truncated, from another version: derive again
-            path.unlink(missing_ok=True)
+            _discard(path)
             return None
         if not (isinstance(entry, dict) and entry.get("format") == FORMAT
                 and entry.get("key") == key and isinstance(entry.get("equations"), Equations)):
-            path.unlink(missing_ok=True)
+            _discard(path)
             return None
         try:
             os.utime(path)  # recently used
@@ -269,13 +276,13 @@ class EquationCache:
         except OSError:
             return
         for old in entries[:-MAX_ENTRIES] if len(entries) > MAX_ENTRIES else ():
-            old.unlink(missing_ok=True)
+            _discard(old)
 
     def clear(self) -> int:
         """Remove every entry; the number removed."""
         n = 0
         for p in self.folder.glob("*/*.pickle"):
-            p.unlink(missing_ok=True)
+            _discard(p)
             n += 1
         return n
 

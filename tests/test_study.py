@@ -153,3 +153,72 @@ def test_optimum_is_feasible_and_reported(quick_study):
         assert float(r["critical_speed_m_s"]) >= 60.0 - 1e-3
         assert 0.0 <= float(r["voff_f_m"]) <= 0.04 and 0.0 <= float(r["voff_r_m"]) <= 0.04
     assert "Optimal linkage vs configuration C" in quick_study["html"]
+
+
+# ----------------------------------------------------------------------------- as a user reads it
+def test_progress_inside_the_long_steps_and_a_closing_line(quick_study):
+    lines = quick_study["stdout"].splitlines()
+    text = quick_study["stdout"]
+    assert "map: critical speeds of 81 linkages, consistent convention" in text
+    assert "map: ride RMS of 81 linkages" in text
+    for k in range(1, 7):
+        assert f"figure {k}/6:" in text, k
+    last = lines[-1]
+    assert last.startswith("report written to ") and str(quick_study["report"]) in last
+    assert re.search(r"\(\d+ s\)$", last)
+    crit = {r["configuration"]: r for r in read_csv(quick_study["out"] / "critical_speeds.csv")}
+    c_eom = float(crit["C"]["critical_speed_eom_m_s"])
+    assert any(f"{c_eom:.2f} m/s in EoM's convention" in line for line in lines[-6:-1])
+
+
+def test_optimum_summary_says_that_c_fails_the_constraint(quick_study):
+    page = quick_study["html"]
+    summary = page[page.index("<ul>"):page.index("</ul>")]
+    assert "vs C, which fails the 60 m/s constraint" in summary
+    assert "+0 %" not in page and "-0 %" not in page
+
+
+def test_numbers_read_as_numbers(quick_study):
+    page = quick_study["html"]
+    table = page[page.index("Table 8.1."):].split("</table>")[0]
+    cells = re.findall(r"<td[^>]*>([^<]*)</td>", table)
+    assert not [c for c in cells if re.search(r"\de-\d", c)], cells   # no 1.865e-12
+    assert "voff_r [mm]" in table and "<td>0.000</td>" in table
+    text = re.sub(r"<[^>]+>", " ", page)
+    assert not re.search(r"[-−]0\.0\b(?!\d)", text)                   # no "pitch -0.0"
+    maths = re.findall(r"<math.*?</math>", page, re.S)
+    assert not [m for m in maths if re.search(r"<mn>\d+\.0</mn>", m)]   # 2200 u, not 2200.0u
+    assert any("<mn>2200</mn>" in m for m in maths)                      # cf + cr [N s/m]
+
+
+def test_folder_readme_documents_inf_and_nan(quick_study):
+    readme = (quick_study["out"] / "README.txt").read_text()
+    assert "inf" in readme and "nan" in readme and "stable over the whole speed range" in readme
+    assert (quick_study["out"] / "symeom-study.json").is_file()
+    crit = read_csv(quick_study["out"] / "critical_speeds.csv")
+    assert any(r["critical_speed_consistent_m_s"] == "inf" for r in crit)   # no wings
+    speed = read_csv(quick_study["out"] / "speed_effect.csv")
+    assert any(r["a_v_m_s2"] == "nan" and r["stable"] == "False" for r in speed)
+
+
+def test_math_font_is_embedded(quick_study):
+    """STIX Two Math (an OpenType font with a MATH table) is inlined as base64 @font-face."""
+    import hashlib
+    import io
+
+    from fontTools.ttLib import TTFont
+
+    from symeom.studies.html import MATH_FONT
+
+    page = quick_study["html"]
+    m = re.search(r"@font-face \{ font-family: '([^']+)';[^}]*url\(data:font/woff;base64,"
+                  r"([A-Za-z0-9+/=]+)\) format\('woff'\)", page)
+    assert m and m.group(1) == "STIX Two Math"
+    data = base64.b64decode(m.group(2), validate=True)
+    assert data[:4] == b"wOFF"
+    font = TTFont(io.BytesIO(data))
+    assert "MATH" in font and font["name"].getDebugName(1) == "STIX Two Math"
+    assert font["MATH"].table.MathVariants.VertGlyphCount > 0      # stretchy brackets
+    readme = (MATH_FONT[1].parent / "README.md").read_text()
+    assert hashlib.sha256(data).hexdigest() in readme               # the file from npm
+    assert "math { font-family: 'STIX Two Math', math; }" in page

@@ -115,12 +115,16 @@ def figure_png(fig: Any, path: Path | None = None, dpi: int = 110) -> str:
 def readable(m: sp.Matrix, digits: int = 4) -> sp.Matrix:
     """Entries expanded, numbers rounded to ``digits`` significant digits.
 
-    Integer-valued numbers print as integers (``2200 u``, not ``2200.0 u``).
+    Numbers that read as integers at ``digits`` digits print as integers (``2200 u``,
+    ``-2035``; not ``2200.0 u``, ``-2035.0``).
     """
     def one(e: Any) -> Any:
         e = sp.N(sp.expand(e), digits)
-        ints = {f: sp.Integer(int(f)) for f in e.atoms(sp.Float)
-                if float(f).is_integer() and abs(float(f)) < 1e15}
+        ints = {}
+        for f in e.atoms(sp.Float):
+            shown = float(f"{float(f):.{digits}g}")
+            if shown.is_integer() and abs(shown) < 1e15:
+                ints[f] = sp.Integer(int(shown))
         return e.xreplace(ints) if ints else e
 
     return m.applyfunc(one)
