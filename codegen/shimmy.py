@@ -42,8 +42,9 @@ coefficient matrices evaluated once (``evaluation_path()`` tells which path is u
 
 Functions: ``matrices(**params)``, ``state_space(**params)``, ``ss(**params)``,
 ``eigenvalues(chunk=None, **params)`` (sorted by descending |s|, then descending Im s),
-``evaluation_path(**params)``.  Only NumPy is imported at top level;
-python-control is imported inside ``ss()``.
+``evaluation_path(**params)``.  Only NumPy is needed, except by ``ss()``, which
+needs python-control (``pip install control``; installed with symeom) and imports
+it when called.
 """
 
 from __future__ import annotations
@@ -610,7 +611,10 @@ def state_space(**params):
 
 
 def ss(**params):
-    """A python-control ``StateSpace`` with named states, inputs and outputs (scalars only)."""
+    """A python-control ``StateSpace`` with named states, inputs and outputs (scalars only).
+
+    Needs python-control (``pip install control``); nothing else in this module does.
+    """
     return _MODEL.ss(**params)
 
 

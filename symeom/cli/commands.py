@@ -141,11 +141,17 @@ class ModelCall:
         fn = catalog.load_model(self.spec)
         import inspect
 
-        takes_preset = "preset" in inspect.signature(fn).parameters
+        accepted = inspect.signature(fn).parameters
+        takes_preset = "preset" in accepted
         values = dict(self.fixed)
         if self.preset is not None and not takes_preset:
             values = {**self.preset_values, **values}
-        out: dict[str, Any] = {"symbolic": symbolic, **values, **extra}
+        out: dict[str, Any] = {**values, **extra}
+        if "symbolic" in accepted or any(p.kind == p.VAR_KEYWORD for p in accepted.values()):
+            out["symbolic"] = symbolic
+        elif self.args.symbols is not None:
+            raise CliError(f"'{self.spec}' takes no 'symbolic' argument: --symbols cannot "
+                           "apply to it")
         if self.preset is not None and takes_preset:
             out["preset"] = self.preset
         return out
@@ -290,22 +296,21 @@ def cmd_eig(args) -> int:
 def _codegen_target(args, name: str) -> Path:
     """The module file: the one named by ``-o`` (replaced), or a new ``./<name>.py``.
 
-    Checked (by creating and removing a temporary file beside it) before anything is
-    derived.
+    Checked (by creating and removing a temporary file beside it; missing folders are
+    created) before anything is derived.
     """
     if args.output:
         out = Path(args.output).expanduser()
         if out.is_dir():
             raise CliError(f"-o {args.output} is a folder: name the module file "
                            f"(e.g. {out / (name + '.py')})")
-        if not out.parent.is_dir():
-            raise CliError(f"-o {args.output}: folder {out.parent} does not exist")
     else:
         out = Path(f"{name}.py")
         if out.exists():
             raise CliError(f"{out} exists and was not named: give -o {out} to replace it, "
                            "or -o another file")
     try:
+        out.parent.mkdir(parents=True, exist_ok=True)
         fd, probe = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp")
         os.close(fd)
         os.unlink(probe)
