@@ -269,6 +269,8 @@ def cmd_eig(args) -> int:
     eqs = call.equations(call.symbols(), cache=not args.no_cache)
     num = eqs.compile()
     defaults = {p.name: p.default for p in num.parameters}
+    for p in num.parameters:  # units of a model file without a PARAMETERS tuple
+        call.units.setdefault(p.name, p.unit)
     swept = list(call.swept)
     label = call.label()
     print(f"# {label}; every other parameter at the model's default "
