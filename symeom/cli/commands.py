@@ -171,6 +171,8 @@ class ModelCall:
         if self.preset is not None:
             shown = {k: v for k, v in self.preset_values.items() if k not in self.fixed}
             parts.append(f"preset {self.preset} ({values_text(shown, self.units)})")
+        elif catalog.presets(self.spec):
+            parts.append(f"no preset (--preset {', '.join(catalog.presets(self.spec))})")
         if self.fixed:
             parts.append(values_text(self.fixed, self.units))
         parts.append(f"{self.args.convention} convention")
