@@ -49,7 +49,7 @@ th { background: #eee; } td:first-child, th:first-child { text-align: left; }
 caption { caption-side: top; text-align: left; font-style: italic; padding: 4px 0; }
 figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-style: italic; font-size: 0.9em; }
-.math { overflow-x: auto; overflow-y: hidden; margin: 0.6em 0; font-size: 0.75em; }
+.math { overflow-x: auto; overflow-y: hidden; margin: 0.6em 0; font-size: 0.9em; }
 math { font-family: 'STIX Two Math', math; }
 .group { display: flex; flex-wrap: wrap; gap: 0 1.5em; }
 .note { background: #f5f5ee; border-left: 4px solid #bb9; padding: 0.4em 0.8em; }

@@ -94,7 +94,10 @@ def _section_model(rep: HtmlReport, res: Any) -> None:
     rep.paragraph(
         "Closed-form equations M q'' + C q' + K q = F w (w = front and rear road heights "
         "[m]), consistent convention, derived once in "
-        f"{res.models.seconds['wings, consistent']:.1f} s with u, hoff, voff_f, voff_r (and "
+        f"{eqs.derivation_seconds:.1f} s"
+        + (" (this run read them from the equation cache)"
+           if getattr(m, "cached", {}).get("wings, consistent") else "")
+        + " with u, hoff, voff_f, voff_r (and "
         "muf, mur, here set to 50 kg) symbolic and all other parameters as numbers.  Shown "
         "with the bell-crank ratios r_f = (0.046 m − voff_f)/hoff and r_r = (0.046 m − "
         "voff_r)/hoff (= l_BC/l_AB; wing sensitivity dα/dx = r/l_DE = 10 r rad/m), entries "
