@@ -81,10 +81,16 @@ def _from_file(target: str, func: str) -> Callable:
     # a unique module name per file, registered so that presets() and pickling find it
     tag = hashlib.sha1(str(file).encode()).hexdigest()[:10]
     name = f"symeom_user_model_{re.sub(r'[^0-9A-Za-z_]', '_', file.stem)}_{tag}"
+    stat = file.stat()
+    stamp = (stat.st_mtime_ns, stat.st_size)
+    loaded = sys.modules.get(name)
+    if loaded is not None and getattr(loaded, "__symeom_stamp__", None) == stamp:
+        return _function(loaded, func or file.stem, target)  # run once, until it changes
     spec = importlib.util.spec_from_file_location(name, file)
     if spec is None or spec.loader is None:
         raise ModelNotFound(None, f"cannot load {target} as a Python file")
     module = importlib.util.module_from_spec(spec)
+    module.__symeom_stamp__ = stamp
     sys.modules[name] = module
     try:
         spec.loader.exec_module(module)

@@ -99,7 +99,8 @@ def test_a_file_path_runs_the_file(tmp_path, capsys):
     f.write_text(textwrap.dedent(f"""
         import pathlib
         from symeom import Body, RigidPoint, Spring, System
-        pathlib.Path({str(marker)!r}).write_text("ran")
+        with open({str(marker)!r}, "a") as log:
+            log.write("ran")
 
         def two_masses(symbolic=(), k=4.0):
             s = System("two_masses")
@@ -115,8 +116,13 @@ def test_a_file_path_runs_the_file(tmp_path, capsys):
     out = capsys.readouterr().out
     # two unit masses, springs k to ground and between them: K = [[2k, -k], [-k, k]]
     assert r"\mathbf{K} = \left[\begin{matrix}8 & -4\\-4 & 4\end{matrix}\right]" in out
-    assert marker.read_text() == "ran"
+    assert marker.read_text() == "ran"               # once, although looked up many times
     assert catalog.presets(str(f)) == {}             # the file's module is registered
+    assert marker.read_text() == "ran"
+    f.write_text(f.read_text() + "\n# edited\n")
+    os.utime(f, ns=(f.stat().st_atime_ns, f.stat().st_mtime_ns + 10**9))
+    catalog.load_model(str(f))
+    assert marker.read_text() == "ranran"            # an edited file runs again
 
 
 def test_unknown_names_and_malformed_specs():

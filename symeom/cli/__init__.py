@@ -163,6 +163,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     warnings.showwarning = _show_warning
     try:
         return args.func(args)
+    except BrokenPipeError:  # output piped into head and closed: stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
     except KeyboardInterrupt as e:
         detail = f": {_one_line(e)}" if str(e) else ""
         print(f"symeom: interrupted{detail}", file=sys.stderr)
