@@ -94,7 +94,7 @@ def test_every_command_line_parses():
         if words in (["--version"],) or "--help" in words:
             continue
         words = [w for w in words if not w.startswith("[")]
-        if "DIR" in words or "MODEL" in words or "FILE" in words:
+        if {"DIR", "MODEL", "FILE", "..."} & set(words):   # a pattern, not a command
             continue
         parser.parse_args(words)
 
