@@ -70,7 +70,7 @@ def check_output_folder(out: str | os.PathLike) -> Path:
 
 def folder_readme(res: Any, headlines: list[str]) -> str:
     """``README.txt`` of the output folder: what each file holds and how to read it."""
-    mode = "quick (coarse grids)" if res.settings.quick else "full"
+    mode = "quick, coarse grids" if res.settings.quick else "full"
     lines = [
         "Half car with linkage-tilted wings: the thesis Chapter 5 study",
         f"Written by `symeom study half-car-wings` ({mode} run).",
