@@ -70,10 +70,10 @@ def check_output_folder(out: str | os.PathLike) -> Path:
 
 def folder_readme(res: Any, headlines: list[str]) -> str:
     """``README.txt`` of the output folder: what each file holds and how to read it."""
-    mode = "quick, coarse grids" if res.settings.quick else "full"
+    mode = "quick run, coarse grids" if res.settings.quick else "full run"
     lines = [
         "Half car with linkage-tilted wings: the thesis Chapter 5 study",
-        f"Written by `symeom study half-car-wings` ({mode} run).",
+        f"Written by `symeom study half-car-wings` ({mode}).",
         "",
         "Headline numbers:",
         *[f"  - {h}" for h in headlines],
