@@ -21,7 +21,8 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from ..parameters import Parameter
-from .linalg import cancel_matrix, solve_exact
+from .blocks import tidy
+from .linalg import diagonal_blocks, solve_exact
 from .speed import speed_polynomial
 
 #: Compilers of Equations into numeric models, by backend name.  The numeric
@@ -178,30 +179,22 @@ class Equations:
         # Ca v' is an output of accelerations: write it through the dynamics, with E.
         if self.G.is_zero_matrix:
             E = sp.diag(sp.eye(nq), self.M)
-            A = sp.Matrix(sp.BlockMatrix([[self.R, self.S], [-self.K, -self.C]]))
-            B = sp.Matrix(sp.BlockMatrix([[Z(nq, nu)], [self.F]])) if nu else Z(nq + nv, 0)
+            A = _blocks([[self.R, self.S], [-self.K, -self.C]])
+            B = Z(nq, nu).col_join(self.F) if nu else Z(nq + nv, 0)
             states = self.states
         else:
             E = sp.diag(sp.eye(nq), Z(nv, nv), sp.eye(nv))
-            A = sp.Matrix(
-                sp.BlockMatrix(
-                    [
-                        [self.R, self.S, Z(nq, nv)],
-                        [Z(nv, nq), -self.M, sp.eye(nv)],
-                        [-self.K, -self.C, Z(nv, nv)],
-                    ]
-                )
-            )
-            B = sp.Matrix(sp.BlockMatrix([[Z(nq, nu)], [self.G], [self.F]]))
+            A = _blocks([[self.R, self.S, Z(nq, nv)],
+                         [Z(nv, nq), -self.M, sp.eye(nv)],
+                         [-self.K, -self.C, Z(nv, nv)]])
+            B = sp.Matrix.vstack(Z(nq, nu), self.G, self.F)
             states = self.states + [f"{s}_momentum" for s in self.speeds]
         if self.Ca.is_zero_matrix:
-            Cx = sp.Matrix(sp.BlockMatrix([[self.Cq, self.Cv]])) if ny else Z(0, nq + nv)
+            Cx = self.Cq.row_join(self.Cv) if ny else Z(0, nq + nv)
             D = self.D
         else:
             Minv_ca = self._solve_m_transpose(self.Ca)  # Ca M^-1
-            Cx = sp.Matrix(
-                sp.BlockMatrix([[self.Cq - Minv_ca * self.K, self.Cv - Minv_ca * self.C]])
-            )
+            Cx = (self.Cq - Minv_ca * self.K).row_join(self.Cv - Minv_ca * self.C)
             D = self.D + Minv_ca * self.F
         if len(states) > nq + nv:
             Cx = Cx.row_join(Z(ny, nv))
@@ -216,31 +209,54 @@ class Equations:
 
         States are ``x = [q, v - M^-1 G u]`` (the second block equals ``v``
         whenever ``G = 0``).  ``M`` is solved exactly, never inverted
-        element-wise.  With few symbols the entries are reduced to lowest
-        terms; with more than ``reduce_limit`` symbols (e.g. the fully symbolic
-        bicycle) they are left as unreduced nested fractions, since reducing
-        them costs far more than it saves.  Use :meth:`compile` for numbers.
+        element-wise, one diagonal block at a time (a decoupled body or
+        kinematic group is a block of its own).  A block whose entries and
+        right-hand sides hold at most ``reduce_limit`` symbols is solved in
+        lowest terms; a larger one (the fully symbolic bicycle's lean/steer
+        pair) is left as nested fractions, which are far shorter than their
+        expanded quotient.  Use :meth:`compile` for numbers.
 
         Returns
         -------
         A, B, C, D : sympy.Matrix
         """
-        nq, nv = len(self.coordinates), len(self.speeds)
+        nq, nv, nu = len(self.coordinates), len(self.speeds), len(self.inputs)
         rhs = sp.Matrix.hstack(self.K, self.C, self.F, self.G)
-        reduce = len(self.M.free_symbols | rhs.free_symbols) <= reduce_limit
-        sol = solve_exact(self.M, rhs) if reduce else self.M.LUsolve(rhs)
+        sol = sp.zeros(nv, rhs.cols)
+        cols = list(range(rhs.cols))
+        for idx in diagonal_blocks(self.M):
+            Mb, Rb = self.M.extract(idx, idx), rhs.extract(idx, cols)
+            if len(idx) == 1:
+                Xb = Rb.applyfunc(lambda e, m=Mb[0, 0]: tidy(e / m) if e != 0 else e)
+            elif len(Mb.free_symbols | Rb.free_symbols) <= reduce_limit:
+                Xb = solve_exact(Mb, Rb)
+            else:
+                Xb = Mb.LUsolve(Rb)
+            for k, i in enumerate(idx):
+                sol[i, :] = Xb[k, :]
         MK = sol[:, :nq]
         MC = sol[:, nq : nq + nv]
-        MF = sol[:, nq + nv : nq + nv + len(self.inputs)]
-        MG = sol[:, nq + nv + len(self.inputs) :]
-        A = sp.Matrix(sp.BlockMatrix([[self.R, self.S], [-MK, -MC]]))
-        B = sp.Matrix.vstack(self.S * MG, MF - MC * MG)
-        # y = Cq q + Cv v + Ca v' + D u, with v = x2 + MG u and v' = -MK q - MC v + MF u
-        Cx = sp.Matrix.hstack(self.Cq - self.Ca * MK, self.Cv - self.Ca * MC)
-        D = self.D + (self.Cv - self.Ca * MC) * MG + self.Ca * MF
-        if not reduce:
-            return A, B, Cx, D
-        return cancel_matrix(A), cancel_matrix(B), cancel_matrix(Cx), cancel_matrix(D)
+        MF = sol[:, nq + nv : nq + nv + nu]
+        MG = sol[:, nq + nv + nu :]
+        A = _blocks([[self.R, self.S], [-MK, -MC]])
+
+        def clean(m: sp.Matrix) -> sp.Matrix:
+            small = len(m.free_symbols) <= reduce_limit
+            return m.applyfunc(lambda e: tidy(e) if e != 0 and small else e)
+
+        if MG.is_zero_matrix:
+            B = sp.Matrix.vstack(sp.zeros(nq, nu), MF)
+            D = self.D + (clean(self.Ca * MF) if not self.Ca.is_zero_matrix else
+                          sp.zeros(*self.D.shape))
+        else:
+            B = clean(sp.Matrix.vstack(self.S * MG, MF - MC * MG))
+            # y = Cq q + Cv v + Ca v' + D u, with v = x2 + MG u and v' = -MK q - MC v + MF u
+            D = clean(self.D + (self.Cv - self.Ca * MC) * MG + self.Ca * MF)
+        if self.Ca.is_zero_matrix:
+            Cx = sp.Matrix.hstack(self.Cq, self.Cv)
+        else:
+            Cx = clean(sp.Matrix.hstack(self.Cq - self.Ca * MK, self.Cv - self.Ca * MC))
+        return A, B, Cx, D
 
     # ---------------------------------------------------------- evaluation
     def subs(self, values: dict) -> Equations:
@@ -339,6 +355,11 @@ class Equations:
             f"Equations({self.name!r}, convention={self.convention!r}, "
             f"coordinates={self.coordinates}, inputs={self.inputs}, outputs={self.outputs})"
         )
+
+
+def _blocks(rows: list[list[sp.Matrix]]) -> sp.Matrix:
+    """A block matrix from rows of blocks (``sympy.BlockMatrix`` is far slower to flatten)."""
+    return sp.Matrix.vstack(*[sp.Matrix.hstack(*row) for row in rows])
 
 
 def _latex_name(name: str) -> str:

@@ -33,8 +33,9 @@ def field_of(exprs: list, field: bool | None = None) -> tuple:
     """``(K, elements, back)``: the field of the expressions' symbols and atoms, the
     expressions as its elements, and the map from generators back to atoms.
 
-    ``x**(p/q)`` becomes ``g**p`` with the generator ``g = x**(1/q)``; other
-    non-polynomial atoms (``sin(lam)``, ``Abs(h)``, ``x**y``) are generators.
+    ``x**(p/q)`` becomes ``g**p`` with the generator ``g = x**(1/q)`` (``sqrt(2)``
+    included); other non-polynomial atoms (``sin(lam)``, ``Abs(h)``, ``x**y``,
+    ``pi``) are generators.
     """
     gens: dict = {}
     subs: dict = {}
@@ -42,7 +43,7 @@ def field_of(exprs: list, field: bool | None = None) -> tuple:
         if e.is_Rational or e.is_Symbol:
             continue
         for pw in e.atoms(sp.Pow):
-            if pw.exp.is_Integer or not pw.free_symbols or pw in subs:
+            if pw.exp.is_Integer or pw in subs:
                 continue
             if pw.exp.is_Rational:
                 root = pw.base ** sp.Rational(1, pw.exp.q)
@@ -50,8 +51,8 @@ def field_of(exprs: list, field: bool | None = None) -> tuple:
                 subs[pw] = g ** pw.exp.p
             else:
                 subs[pw] = gens.setdefault(pw, sp.Dummy(f"g{len(gens)}"))
-        for f in e.atoms(sp.Function):
-            if f.free_symbols and f not in subs:
+        for f in e.atoms(sp.Function, sp.NumberSymbol):
+            if f not in subs:
                 subs[f] = gens.setdefault(f, sp.Dummy(f"g{len(gens)}"))
     if subs:
         exprs = [e.xreplace(subs) for e in exprs]
