@@ -71,9 +71,27 @@ class ParameterError(ModelError, TypeError):
     """An unknown parameter name, or a parameter without a value."""
 
 
+class FieldError(ModelError, TypeError):
+    """An item field or parameter of the wrong kind.
+
+    A string, complex number, array, sequence, matrix or boolean where a real
+    number is expected, a SymPy symbol where a flag is expected, or a matrix of
+    the wrong size.  Strings are never parsed as expressions.
+    """
+
+
 class NonFiniteError(ModelError, ArithmeticError):
-    """A numeric evaluation gave NaN or infinity."""
+    """NaN or infinity: in an input value, or from a numeric evaluation."""
 
 
 class ModelWarning(UserWarning):
     """A legal but suspicious model (the message names the item and what to check)."""
+
+
+class BadPointsWarning(ModelWarning, RuntimeWarning):
+    """Some points of a batched numeric evaluation could not be evaluated.
+
+    Their results are NaN; the message names the points (parameter values and
+    batch indices) and why: a non-finite matrix, or a mass matrix that is
+    singular or not positive definite there.  The other points are unaffected.
+    """

@@ -12,14 +12,18 @@ compiled model can use them as defaults.
 
 from __future__ import annotations
 
+import math
 import random
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from decimal import Decimal
+from fractions import Fraction
 from numbers import Number
 
+import numpy as np
 import sympy as sp
 
-from .errors import ParameterError
+from .errors import FieldError, NonFiniteError, ParameterError
 
 
 @dataclass(frozen=True)
@@ -49,26 +53,105 @@ class Parameter:
         return sp.Symbol(self.name, real=True)
 
 
-def to_sympy(value):
-    """Convert a number or expression to an exact SymPy object.
+def _describe(value) -> str:
+    """A short description of a rejected value for error messages."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def to_sympy(value, item: str | None = None, field: str = "value", error=None):
+    """Convert a real number or SymPy expression to an exact SymPy object.
 
     Python floats become exact rationals of their shortest decimal form
     (``1.189 -> 1189/1000``), so that the symbolic algebra stays exact and
     zero tests are reliable.
+
+    Parameters
+    ----------
+    value : int, float, numpy real scalar (or 0-d array), Fraction, Decimal or sympy.Expr
+        The value.  Strings are refused, never parsed: make a symbol with
+        ``sympy.Symbol(name, real=True)`` instead.
+    item : str or None
+        Owner of the value (item or model name), for error messages.
+    field : str
+        Name of the field or parameter, for error messages.
+    error : type
+        The :class:`ModelError` subclass raised for a value of the wrong kind
+        (default :class:`FieldError`).
+
+    Raises
+    ------
+    FieldError (or ``error``)
+        For a string, bool, complex number, array, sequence, matrix or a SymPy
+        object that is not a scalar expression.
+    NonFiniteError
+        For NaN or infinity.
     """
+
+    error = FieldError if error is None else error
+
+    def bad(what: str, hint: str = ""):
+        return error(item, f"{field} must be a real number or SymPy expression, got {what}"
+                           + (f"; {hint}" if hint else ""))
+
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
     if isinstance(value, sp.Basic):
-        if value.has(sp.Float):
-            return sp.nsimplify(value, rational=True)
-        return value
-    if isinstance(value, bool):
+        return _expression(value, item, field, bad)
+    if isinstance(value, str):
+        return _refuse_string(value, bad)
+    if isinstance(value, bool | np.bool_):
+        raise bad(f"the boolean {value!r}")
+    if isinstance(value, int | np.integer):
         return sp.Integer(int(value))
-    if isinstance(value, int):
-        return sp.Integer(value)
-    if isinstance(value, float):
-        return sp.Rational(repr(value))
-    if isinstance(value, Number):
+    if isinstance(value, complex | np.complexfloating):
+        raise bad(f"the complex number {value!r}", "complex values are not supported")
+    if isinstance(value, float | np.floating):
+        number = float(value)
+        if not math.isfinite(number):
+            raise NonFiniteError(item, f"{field} is not finite: {number!r}")
+        return sp.Rational(repr(number))
+    if isinstance(value, Fraction):
+        return sp.Rational(value.numerator, value.denominator)
+    if isinstance(value, Decimal):
+        if not value.is_finite():
+            raise NonFiniteError(item, f"{field} is not finite: {value!r}")
+        return sp.Rational(str(value))
+    if isinstance(value, np.ndarray):
+        raise bad(f"an array of shape {value.shape}", "give a single number")
+    if isinstance(value, Number):  # other real number types (numbers.Real)
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            raise bad(f"{type(value).__name__} {_describe(value)}") from None
+        if not math.isfinite(number):
+            raise NonFiniteError(item, f"{field} is not finite: {value!r}")
         return sp.nsimplify(value, rational=True)
-    return sp.sympify(value)
+    if isinstance(value, list | tuple | dict | set):
+        raise bad(f"a {type(value).__name__} {_describe(value)}", "give a single number")
+    raise bad(f"{type(value).__name__} {_describe(value)}")
+
+
+def _refuse_string(value: str, bad):
+    hint = "strings are not parsed"
+    if value.isidentifier():
+        hint += f"; for a symbol use sympy.Symbol({value!r}, real=True)"
+    raise bad(f"the string {value!r}", hint)
+
+
+def _expression(value: sp.Basic, item, field, bad) -> sp.Expr:
+    """Checks of a SymPy value: a finite, real-valued scalar expression."""
+    if isinstance(value, sp.MatrixBase | sp.matrices.MatrixExpr):
+        raise bad(f"a {value.shape[0]}x{value.shape[1]} matrix", "give a single number")
+    if not isinstance(value, sp.Expr) or isinstance(value, sp.Tuple):
+        raise bad(f"the SymPy object {_describe(value)}")
+    if value.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
+        raise NonFiniteError(item, f"{field} is not finite: {value}")
+    if value.has(sp.I) or value.is_extended_real is False:
+        raise bad(f"the complex value {value}", "complex values are not supported")
+    if value.has(sp.Float):
+        return sp.nsimplify(value, rational=True)
+    return value
 
 
 class ParameterSet(Mapping):
@@ -84,7 +167,10 @@ class ParameterSet(Mapping):
     symbolic : iterable of str or "all"
         Names that become symbols.
     values : mapping
-        Overrides of the defaults (numbers or SymPy expressions).
+        Overrides of the defaults: real numbers or SymPy expressions (strings,
+        complex numbers, arrays, NaN and infinity are refused with a
+        :class:`~symeom.errors.ParameterError` or
+        :class:`~symeom.errors.NonFiniteError` naming the parameter).
     model : str
         Model name, for error messages.
     """
@@ -117,15 +203,13 @@ class ParameterSet(Mapping):
         self.defaults: dict[str, float] = {}
         self._values: dict[str, sp.Basic] = {}
         for name, p in self.spec.items():
-            given = values.get(name, p.default)
+            given = to_sympy(values.get(name, p.default), model, f"parameter {name!r}",
+                             ParameterError)
             if name in self.symbolic:
                 self._values[name] = p.symbol
-                if isinstance(given, sp.Basic) and given.free_symbols:
-                    self.defaults[name] = p.default
-                else:
-                    self.defaults[name] = float(given)
+                self.defaults[name] = p.default if given.free_symbols else float(given)
             else:
-                self._values[name] = to_sympy(given)
+                self._values[name] = given
 
     def __getitem__(self, name: str):
         return self._values[name]

@@ -1,23 +1,128 @@
-"""Shared helpers of the item classes: field conversion and body references."""
+"""Shared helpers of the item classes: field conversion, checks and body references.
+
+Every numeric field of an item goes through :func:`scalar` (or :func:`vector3`,
+:func:`matrix`), so an item refuses nonsense when it is constructed, with a
+:class:`~symeom.errors.ModelError` subclass naming the item and the field:
+strings (never parsed), booleans, complex numbers, arrays, NaN and infinity.
+"""
 
 from __future__ import annotations
 
+import numpy as np
 import sympy as sp
 
-from ..parameters import to_sympy
+from ..errors import FieldError, GeometryError, ModelError
+from ..parameters import numeric_point, to_sympy
+
+
+def signal_name(name: str) -> str:
+    """A python-control friendly signal name: no spaces, dots or LaTeX.
+
+    Letters, digits and underscores are kept, spaces, hyphens and dots become
+    underscores, everything else is dropped; repeated underscores collapse and
+    leading/trailing ones go (``"front wheel"`` and ``"front-wheel"`` both give
+    ``"front_wheel"``, which is why :meth:`System.add` refuses such pairs).
+    """
+    out = []
+    for ch in name:
+        if ch.isalnum() or ch == "_":
+            out.append(ch)
+        elif ch in " -.":
+            out.append("_")
+    s = "".join(out).strip("_")
+    while "__" in s:
+        s = s.replace("__", "_")
+    return s or "signal"
+
+
+def scalar(value, item: str | None = None, field: str = "value") -> sp.Expr:
+    """An exact, finite, real SymPy scalar (numbers become rationals).
+
+    Raises
+    ------
+    FieldError
+        For a string, bool, complex number, array, sequence or matrix.
+    NonFiniteError
+        For NaN or infinity.
+    """
+    return to_sympy(value, item, field)
 
 
 def vector3(value, item: str, field: str) -> sp.Matrix:
     """A 3-vector (column ``sympy.Matrix``) from a sequence of numbers/expressions."""
-    from ..errors import GeometryError
-
+    shape = getattr(value, "shape", None)
+    if shape is not None and len(shape) == 2 and 1 not in shape:
+        raise GeometryError(item, f"{field} must be a 3-vector, got a {shape[0]}x{shape[1]} "
+                                  f"matrix{_matrix_hint(field)}")
+    if isinstance(value, str | bytes | dict | set):
+        raise GeometryError(item, f"{field} must be a 3-vector, got {value!r}")
     try:
         vals = list(value)
     except TypeError:
         raise GeometryError(item, f"{field} must be a 3-vector, got {value!r}") from None
     if len(vals) != 3:
         raise GeometryError(item, f"{field} must have 3 components, got {len(vals)}")
-    return sp.Matrix([to_sympy(v) for v in vals])
+    if all(_is_sequence(v) for v in vals):
+        raise GeometryError(item, f"{field} must be a 3-vector, got a nested sequence (a "
+                                  f"matrix){_matrix_hint(field)}")
+    return sp.Matrix([scalar(v, item, f"{field}[{k}]") for k, v in enumerate(vals)])
+
+
+def _is_sequence(v) -> bool:
+    if isinstance(v, np.ndarray):
+        return v.ndim > 0
+    return isinstance(v, list | tuple | sp.MatrixBase)
+
+
+def _matrix_hint(field: str) -> str:
+    if field == "inertia":
+        return ("; inertia takes the three moments (Ixx, Iyy, Izz), and products= the "
+                "products of inertia (Ixy, Iyz, Izx)")
+    return ""
+
+
+def matrix(value, item: str, field: str, size: int) -> sp.Matrix:
+    """A square ``size x size`` matrix of exact scalars (for ``s_mtx``/``d_mtx``)."""
+    try:
+        rows = [list(r) for r in (value.tolist() if hasattr(value, "tolist") else value)]
+    except TypeError:
+        raise FieldError(item, f"{field} must be a {size}x{size} matrix, got "
+                               f"{value!r}") from None
+    if len(rows) != size or any(len(r) != size for r in rows):
+        got = "x".join(str(n) for n in ([len(rows)] + sorted({len(r) for r in rows})[:1]))
+        raise FieldError(item, f"{field} must be {size}x{size} (forces + moments = {size}), "
+                               f"got {got}")
+    return sp.Matrix([[scalar(v, item, f"{field}[{i}, {j}]") for j, v in enumerate(r)]
+                      for i, r in enumerate(rows)])
+
+
+def flag(value, item: str, field: str) -> bool:
+    """A boolean field: True/False (or 0/1); anything else, a SymPy symbol say, is refused."""
+    if isinstance(value, bool | np.bool_):
+        return bool(value)
+    if isinstance(value, int | np.integer) and value in (0, 1):
+        return bool(value)
+    raise FieldError(item, f"{field} must be True or False, got {value!r}")
+
+
+def nonnegative(value: sp.Expr, item: str, field: str, error=ModelError, what: str = "") -> None:
+    """Refuse a value that is negative: a number below zero, or an expression that is
+    negative by its symbols' assumptions (``Symbol("m", negative=True)``)."""
+    label = what or field
+    if value.is_number:
+        if value.is_negative:
+            raise error(item, f"negative {label} {value}")
+        return
+    if value.is_negative or (value.is_nonpositive and value.is_zero is False):
+        raise error(item, f"negative {label} {value}: its symbols are declared so "
+                          "(check the assumptions, e.g. negative=True)")
+
+
+def numeric_value(expr: sp.Expr) -> float:
+    """The value of ``expr`` at a generic point of its symbols (see ``numeric_point``)."""
+    if expr.free_symbols:
+        expr = expr.xreplace(numeric_point(expr.free_symbols))
+    return float(expr)
 
 
 def body_name(b) -> str:
@@ -27,23 +132,46 @@ def body_name(b) -> str:
 
 def pair(value, item: str, field: str) -> tuple:
     """Exactly two entries (bodies or locations)."""
-    from ..errors import ModelError
-
-    vals = tuple(value)
+    if isinstance(value, str):
+        raise ModelError(item, f"{field} must have exactly 2 entries, got the string {value!r}")
+    try:
+        vals = tuple(value)
+    except TypeError:
+        raise ModelError(item, f"{field} must have exactly 2 entries, got {value!r}") from None
     if len(vals) != 2:
         raise ModelError(item, f"{field} must have exactly 2 entries, got {len(vals)}")
     return vals
 
 
-def scalar(value):
-    """An exact SymPy scalar (numbers become rationals)."""
-    return to_sympy(value)
-
-
 def check_count(item: str, field: str, n) -> int:
     """Forces/moments count: an integer 0..3."""
-    from ..errors import ModelError
-
-    if n not in (0, 1, 2, 3):
+    if isinstance(n, bool | np.bool_) or n not in (0, 1, 2, 3):
         raise ModelError(item, f"{field} must be 0, 1, 2 or 3, got {n!r}")
     return int(n)
+
+
+def item_symbols(items) -> set[sp.Symbol]:
+    """Every SymPy symbol held in the fields of ``items`` (of a System).
+
+    Used to tell a model's own symbols, also those that dropped out of the
+    equations (a gravity that only sets preloads, say), from unknown names.
+    """
+    out: set[sp.Symbol] = set()
+
+    def visit(v):
+        if isinstance(v, sp.Basic):
+            out.update(v.free_symbols)
+        elif isinstance(v, list | tuple | set | frozenset):
+            for e in v:
+                visit(e)
+        elif isinstance(v, dict):
+            for e in v.values():
+                visit(e)
+
+    for item in items:
+        fields = getattr(item, "__dataclass_fields__", None)
+        values = ([getattr(item, f) for f in fields] if fields
+                  else list(getattr(item, "__dict__", {}).values()))
+        for v in values:
+            visit(v)
+    return out

@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..errors import GeometryError
-from ._base import body_name, pair, scalar, vector3
+from ..errors import GeometryError, InertiaError
+from ._base import body_name, nonnegative, pair, scalar, vector3
 from ._contrib import Elastic, Rows
 from ._geometry import skew, unit_between
 
@@ -43,9 +43,11 @@ class Beam:
         set_(self, "bodies", tuple(body_name(b) for b in pair(bodies, name, "bodies")))
         set_(self, "locations", tuple(vector3(p, name, "locations")
                                        for p in pair(locations, name, "locations")))
-        set_(self, "stiffness", tuple(scalar(k) for k in pair(stiffness, name, "stiffness")))
+        set_(self, "stiffness", tuple(scalar(k, name, f"stiffness[{i}]")
+                                      for i, k in enumerate(pair(stiffness, name, "stiffness"))))
         set_(self, "perp", vector3(perp, name, "perp"))
-        set_(self, "mass_per_length", scalar(mass_per_length))
+        set_(self, "mass_per_length", scalar(mass_per_length, name, "mass_per_length"))
+        nonnegative(self.mass_per_length, name, "mass_per_length", InertiaError)
 
     def contributions(self, ctx) -> list:
         """Eight elastic rows (EoM's line_bend_jacobian): per end two transverse

@@ -9,7 +9,7 @@ import sympy as sp
 
 from ..errors import InertiaError, ModelError
 from ..parameters import numeric_point
-from ._base import scalar, vector3
+from ._base import nonnegative, scalar, vector3
 from ._contrib import Inertia
 from ._geometry import skew
 
@@ -24,9 +24,16 @@ class Body:
         Unique name; its coordinates are named ``<name>_x`` ... ``<name>_yaw``
         (spaces become underscores).
     mass : number or expr, default 0
-        Mass [kg].  Zero is allowed where the constraints determine the motion.
+        Mass [kg], not negative (a symbol declared ``negative=True`` is refused
+        too).  Zero is allowed where the constraints determine the motion.
     inertia : 3 numbers, default (0, 0, 0)
-        Moments of inertia (Ixx, Iyy, Izz) about the centre of mass, global axes [kg m^2].
+        Moments of inertia (Ixx, Iyy, Izz) about the centre of mass, global axes
+        [kg m^2] (three numbers, not a 3x3 matrix).  The inertia matrix must be
+        positive semi-definite, and when every principal moment is nonzero they
+        must satisfy the triangle inequality (each at most the sum of the other
+        two), as any real body does.  A zero moment is allowed without that
+        check: it is how a planar model leaves out rotations the constraints
+        remove (e.g. ``(0, I, 0)`` for a pitch-plane model).
     products : 3 numbers, default (0, 0, 0)
         Products of inertia (Ixy, Iyz, Izx), positive-integral convention
         (the inertia matrix has -Ixy off the diagonal) [kg m^2].
@@ -52,12 +59,13 @@ class Body:
                  location=(0, 0, 0), velocity=(0, 0, 0), angular_velocity=(0, 0, 0)):
         set_ = object.__setattr__
         set_(self, "name", str(name))
-        set_(self, "mass", scalar(mass))
+        set_(self, "mass", scalar(mass, name, "mass"))
         set_(self, "inertia", vector3(inertia, name, "inertia"))
         set_(self, "products", vector3(products, name, "products"))
         set_(self, "location", vector3(location, name, "location"))
         set_(self, "velocity", vector3(velocity, name, "velocity"))
         set_(self, "angular_velocity", vector3(angular_velocity, name, "angular_velocity"))
+        self._validate()
 
     @property
     def inertia_matrix(self) -> sp.Matrix:
@@ -81,6 +89,49 @@ class Body:
         kinematics = sp.zeros(6, 6)
         kinematics[:3, 3:] = skew(self.velocity)
         return [Inertia(self, mass, momentum, kinematics)]
+
+    def _validate(self) -> None:
+        """Refuse, at construction, a negative mass or moment (also by the symbols'
+        assumptions), an inertia matrix that is not positive semi-definite, and
+        principal moments that violate the triangle inequality."""
+        nonnegative(self.mass, self.name, "mass", InertiaError)
+        for axis, moment in zip("xyz", self.inertia, strict=True):
+            nonnegative(moment, self.name, f"inertia I{axis}{axis}", InertiaError,
+                        f"moment of inertia I{axis}{axis}")
+        J = self.inertia_matrix
+        if not J.free_symbols:
+            ev = np.linalg.eigvalsh(np.array(J.evalf(), dtype=float))
+        else:
+            ev = np.linalg.eigvalsh(np.array(J.xreplace(numeric_point(J.free_symbols)).evalf(),
+                                             dtype=float))
+        big = max(abs(ev).max(), 1e-300)
+        if ev.min() < -1e-9 * big:
+            raise InertiaError(
+                self.name,
+                f"inertia matrix is not positive semi-definite (eigenvalues {np.round(ev, 6)})",
+            )
+        if J.free_symbols:
+            self._triangle_symbolic()
+        elif ev.min() > 1e-12 * big and ev[2] > (ev[0] + ev[1]) * (1 + 1e-9):
+            raise InertiaError(
+                self.name,
+                f"principal moments of inertia {', '.join(f'{e:.6g}' for e in ev)} violate the "
+                f"triangle inequality ({ev[2]:.6g} > {ev[0]:.6g} + {ev[1]:.6g}): no body has "
+                "them (check the units and the order Ixx, Iyy, Izz)",
+            )
+
+    def _triangle_symbolic(self) -> None:
+        """The triangle inequality where the symbols' assumptions decide it."""
+        if any(p != 0 for p in self.products):
+            return
+        m = list(self.inertia)
+        if any(e.is_zero is not False for e in m):
+            return
+        for k in range(3):
+            gap = sp.simplify(m[(k + 1) % 3] + m[(k + 2) % 3] - m[k])
+            if gap.is_negative:
+                raise InertiaError(self.name, f"moments of inertia {tuple(m)} violate the "
+                                              "triangle inequality: no body has them")
 
     def _check(self) -> None:
         """Refuse a negative mass, an inertia that is not positive semi-definite, or a spin

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import sympy as sp
 
 from ._base import body_name, scalar, vector3
@@ -79,15 +80,17 @@ def weight(body, g=9.81) -> Load:
     ----------
     body : Body
     g : number, expr or 3-vector, default 9.81
-        Gravitational acceleration [m/s^2]; a scalar acts along -z.
+        Gravitational acceleration [m/s^2]; a scalar acts along -z, a vector
+        (three components) is the acceleration itself.
 
     Returns
     -------
     Load
         Named ``"<body> weight"``.
     """
-    try:
-        gvec = vector3(g, body.name, "g")
-    except Exception:
-        gvec = sp.Matrix([0, 0, -scalar(g)])
-    return Load(f"{body.name} weight", body, body.location, force=body.mass * gvec)
+    name = f"{body.name} weight"
+    if isinstance(g, list | tuple | sp.MatrixBase) or (isinstance(g, np.ndarray) and g.ndim):
+        gvec = vector3(g, name, "g")
+    else:
+        gvec = sp.Matrix([0, 0, -scalar(g, name, "g")])
+    return Load(name, body, body.location, force=body.mass * gvec)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._base import body_name, check_count, pair, scalar, vector3
+from ._base import body_name, check_count, matrix, pair, scalar, vector3
 from ._contrib import Constraint, Elastic, point_hessian, point_rows
 from ._geometry import check_unit_axis, direction_rows
 
@@ -129,7 +129,8 @@ class FlexPoint(_PointItem):
         [N s/m], [N m s/rad].
     s_mtx, d_mtx : square matrix, optional
         Full stiffness / damping matrices in the item's direction basis
-        (rows: forces then moments); override ``stiffness``/``damping``.
+        (rows: forces then moments), of size ``forces + moments``; override
+        ``stiffness``/``damping``.
     rolling_axis : unit 3-vector, optional
     """
 
@@ -142,10 +143,13 @@ class FlexPoint(_PointItem):
                  damping=(0, 0), s_mtx=None, d_mtx=None, rolling_axis=None):
         _point_fields(self, name, bodies, location, forces, moments, axis, rolling_axis)
         set_ = object.__setattr__
-        set_(self, "stiffness", tuple(scalar(k) for k in pair(stiffness, name, "stiffness")))
-        set_(self, "damping", tuple(scalar(c) for c in pair(damping, name, "damping")))
-        set_(self, "s_mtx", None if s_mtx is None else sp.Matrix(s_mtx).applyfunc(scalar))
-        set_(self, "d_mtx", None if d_mtx is None else sp.Matrix(d_mtx).applyfunc(scalar))
+        set_(self, "stiffness", tuple(scalar(k, name, f"stiffness[{i}]")
+                                      for i, k in enumerate(pair(stiffness, name, "stiffness"))))
+        set_(self, "damping", tuple(scalar(c, name, f"damping[{i}]")
+                                    for i, c in enumerate(pair(damping, name, "damping"))))
+        size = self.forces + self.moments
+        set_(self, "s_mtx", None if s_mtx is None else matrix(s_mtx, name, "s_mtx", size))
+        set_(self, "d_mtx", None if d_mtx is None else matrix(d_mtx, name, "d_mtx", size))
 
     def contributions(self, ctx) -> list:
         """Elastic rows with ``stiffness``/``damping`` repeated along each direction, or the

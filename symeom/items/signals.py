@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._base import body_name, pair, scalar, vector3
+from ._base import body_name, flag, pair, scalar, vector3
 from ._contrib import Input, Output
 from .spring import line_rows
 
@@ -47,9 +47,9 @@ class Actuator:
         set_(self, "bodies", tuple(body_name(b) for b in pair(bodies, name, "bodies")))
         set_(self, "locations", tuple(vector3(p, name, "locations")
                                        for p in pair(locations, name, "locations")))
-        set_(self, "gain", scalar(gain))
-        set_(self, "rate_gain", scalar(rate_gain))
-        set_(self, "twist", bool(twist))
+        set_(self, "gain", scalar(gain, name, "gain"))
+        set_(self, "rate_gain", scalar(rate_gain, name, "rate_gain"))
+        set_(self, "twist", flag(twist, name, "twist"))
         set_(self, "units", str(units))
 
     def contributions(self, ctx) -> list:
@@ -105,8 +105,8 @@ class Sensor:
         set_(self, "bodies", tuple(body_name(b) for b in pair(bodies, name, "bodies")))
         set_(self, "locations", tuple(vector3(p, name, "locations")
                                        for p in pair(locations, name, "locations")))
-        set_(self, "gain", scalar(gain))
-        if order not in (1, 2, 3):
+        set_(self, "gain", scalar(gain, name, "gain"))
+        if isinstance(order, bool) or order not in (1, 2, 3):
             raise ModelError(name, f"order must be 1, 2 or 3, got {order!r}")
         if frame in (0, "body", "local"):
             frame = "body"
@@ -119,9 +119,9 @@ class Sensor:
                                    "(order 2 or 3)")
         set_(self, "order", int(order))
         set_(self, "frame", frame)
-        set_(self, "twist", bool(twist))
+        set_(self, "twist", flag(twist, name, "twist"))
         set_(self, "actuator", None if actuator is None else body_name(actuator))
-        set_(self, "actuator_gain", scalar(actuator_gain))
+        set_(self, "actuator_gain", scalar(actuator_gain, name, "actuator_gain"))
         set_(self, "units", str(units))
 
     def contributions(self, ctx) -> list:

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ._base import body_name, pair, scalar, vector3
+from ._base import body_name, flag, pair, scalar, vector3
 from ._contrib import Elastic, line_hessian, point_rows
 from ._geometry import direction_rows, unit_between
 
@@ -50,11 +50,11 @@ class Spring:
         set_(self, "bodies", tuple(body_name(b) for b in pair(bodies, name, "bodies")))
         set_(self, "locations", tuple(vector3(p, name, "locations")
                                        for p in pair(locations, name, "locations")))
-        set_(self, "stiffness", scalar(stiffness))
-        set_(self, "damping", scalar(damping))
-        set_(self, "inertance", scalar(inertance))
-        set_(self, "twist", bool(twist))
-        set_(self, "preload", None if preload is None else scalar(preload))
+        set_(self, "stiffness", scalar(stiffness, name, "stiffness"))
+        set_(self, "damping", scalar(damping, name, "damping"))
+        set_(self, "inertance", scalar(inertance, name, "inertance"))
+        set_(self, "twist", flag(twist, name, "twist"))
+        set_(self, "preload", None if preload is None else scalar(preload, name, "preload"))
 
     def contributions(self, ctx) -> list:
         """One elastic row along (or, with ``twist``, about) the line; its tension

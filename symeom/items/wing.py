@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from ..errors import ModelError
-from ._base import body_name, scalar, vector3
+from ..errors import FieldError, ModelError
+from ._base import body_name, flag, nonnegative, scalar, vector3
 from ._contrib import Elastic, StaticLoad, point_rows
 
 DERIVATIVE_NAMES = (
@@ -53,7 +53,7 @@ class Wing:
         Stability derivatives (names in ``DERIVATIVE_NAMES``; missing ones are
         zero), per radian, in the x-forward / z-up axes above.
     rho : number, default 1.23
-        Air density [kg/m^3].
+        Air density [kg/m^3], not negative.
     airspeed : number or expr, optional
         Airspeed U [m/s]; default: the body's nominal forward speed.
     static : dict, optional
@@ -78,7 +78,7 @@ class Wing:
         set_(self, "name", str(name))
         set_(self, "body", body_name(body))
         set_(self, "location", vector3(location, name, "location"))
-        span, chord = scalar(span), scalar(chord)
+        span, chord = scalar(span, name, "span"), scalar(chord, name, "chord")
         for label, v in (("span", span), ("chord", chord)):
             if v.is_number and not v > 0:
                 raise ModelError(name, f"{label} must be positive, got {v}")
@@ -86,19 +86,27 @@ class Wing:
                 raise ModelError(name, f"{label} must be positive, got {v}")
         set_(self, "span", span)
         set_(self, "chord", chord)
+        if derivatives is not None and not isinstance(derivatives, dict):
+            raise FieldError(name, "derivatives must be a dict of stability derivatives, got "
+                                   f"{type(derivatives).__name__}")
         derivatives = dict(derivatives or {})
         bad = sorted(set(derivatives) - set(DERIVATIVE_NAMES))
         if bad:
             raise ModelError(name, f"unknown derivative name(s) {', '.join(bad)}; "
                                    f"known: {', '.join(DERIVATIVE_NAMES)}")
-        set_(self, "derivatives", {k: scalar(v) for k, v in derivatives.items()})
-        set_(self, "rho", scalar(rho))
-        set_(self, "airspeed", None if airspeed is None else scalar(airspeed))
+        set_(self, "derivatives", {k: scalar(v, name, f"derivatives[{k!r}]")
+                                   for k, v in derivatives.items()})
+        set_(self, "rho", scalar(rho, name, "rho"))
+        nonnegative(self.rho, name, "rho", ModelError, "air density rho")
+        set_(self, "airspeed", None if airspeed is None else scalar(airspeed, name, "airspeed"))
+        if static is not None and not isinstance(static, dict):
+            raise FieldError(name, "static must be a dict of static coefficients or None, got "
+                                   f"{type(static).__name__}")
         if static is not None:
             bad = sorted(set(static) - set(STATIC_NAMES))
             if bad:
                 raise ModelError(name, f"unknown static coefficient(s) {', '.join(bad)}")
-            static = {k: scalar(v) for k, v in static.items()}
+            static = {k: scalar(v, name, f"static[{k!r}]") for k, v in static.items()}
         set_(self, "static", static)
 
     @property
@@ -186,7 +194,9 @@ class Wing:
         static_load : bool, default True
             Put the static lift and drag ``q S (CL0, CD0)`` into the preload.
         """
-        span, chord, alpha0, cla = scalar(span), scalar(chord), scalar(alpha0), scalar(cl_alpha)
+        span, chord = scalar(span, name, "span"), scalar(chord, name, "chord")
+        alpha0, cla = scalar(alpha0, name, "alpha0"), scalar(cl_alpha, name, "cl_alpha")
+        static_load = flag(static_load, name, "static_load")
         AR = span / chord
         CLa = cla / (1 + cla / (sp.pi * AR))
         CL0 = CLa * alpha0
@@ -214,8 +224,8 @@ def thesis_a2_derivatives(span, chord, alpha0=-5 * sp.pi / 180, cl_alpha=2 * sp.
     consistent z-up axes ``CXw = CD_alpha - CL0``.  Use this set to reproduce
     the thesis numbers (Tables B.3-B.4).
     """
-    span, chord = scalar(span), scalar(chord)
-    alpha0, cla = scalar(alpha0), scalar(cl_alpha)
+    span, chord = scalar(span, "wing", "span"), scalar(chord, "wing", "chord")
+    alpha0, cla = scalar(alpha0, "wing", "alpha0"), scalar(cl_alpha, "wing", "cl_alpha")
     AR = span / chord
     CLa = cla / (1 + cla / (sp.pi * AR))
     CL0 = CLa * alpha0

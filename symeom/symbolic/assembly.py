@@ -20,6 +20,7 @@ import sympy as sp
 
 from ..errors import ModelError
 from ..items import GROUND, Body
+from ..items._base import signal_name
 from ..items._contrib import (
     Constraint,
     Context,
@@ -35,20 +36,6 @@ from .system import System
 
 COORDINATE_SUFFIXES = ("x", "y", "z", "roll", "pitch", "yaw")
 COORDINATE_UNITS = ("m", "m", "m", "rad", "rad", "rad")
-
-
-def signal_name(name: str) -> str:
-    """A python-control friendly signal name: no spaces, dots or LaTeX."""
-    out = []
-    for ch in name:
-        if ch.isalnum() or ch == "_":
-            out.append(ch)
-        elif ch in " -.":
-            out.append("_")
-    s = "".join(out).strip("_")
-    while "__" in s:
-        s = s.replace("__", "_")
-    return s or "signal"
 
 
 @dataclass

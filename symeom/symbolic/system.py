@@ -5,8 +5,21 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from ..errors import DuplicateNameError, ModelError
-from ..items import GROUND, Body
+from ..items import GROUND, Actuator, Body, Sensor
+from ..items._base import signal_name
 from ..parameters import Parameter
+
+
+def _sanitised_kind(item) -> tuple[str, str, str] | None:
+    """Items whose names are sanitised into coordinate or signal names (names of one kind
+    must stay distinct after sanitising): what they are, what the name becomes, a suffix."""
+    if isinstance(item, Body):
+        return ("bodies", "coordinate names", "_x ...")
+    if isinstance(item, Actuator):
+        return ("actuators", "input signal name", "")
+    if isinstance(item, Sensor):
+        return ("sensors", "output signal name", "")
+    return None
 
 
 class System:
@@ -61,7 +74,10 @@ class System:
         Raises
         ------
         DuplicateNameError
-            If an item of that name exists already (or the name is "ground").
+            If an item of that name exists already (or the name is "ground"), or
+            if two bodies, two actuators or two sensors have names that become the
+            same coordinate or signal name once sanitised (``"front wheel"`` and
+            ``"front-wheel"`` both give ``front_wheel_x`` ...): the message names both.
         """
         name = getattr(item, "name", None)
         if not isinstance(name, str) or not name:
@@ -70,6 +86,15 @@ class System:
             raise DuplicateNameError(name, "the name 'ground' is reserved for the fixed frame")
         if name in self._by_name:
             raise DuplicateNameError(name, "an item of this name is already in the system")
+        kind = _sanitised_kind(item)
+        if kind is not None:
+            clean = signal_name(name)
+            for other in self.items:
+                if _sanitised_kind(other) == kind and signal_name(other.name) == clean:
+                    what, becomes, suffix = kind
+                    raise DuplicateNameError(
+                        name, f"{what} '{other.name}' and '{name}' both give the {becomes} "
+                              f"'{clean}{suffix}': rename one of them")
         self.items.append(item)
         self._by_name[name] = item
         return item
