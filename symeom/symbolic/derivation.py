@@ -261,8 +261,10 @@ def _preference(asm: Assembly) -> list[int]:
 
 
 def _body_of(asm: Assembly, coord: str) -> str:
+    # exact match of "<body>_<suffix>": a prefix match took body "arm" for "arm_upper_yaw"
+    prefix, _, suffix = coord.rpartition("_")
     for b in asm.body_names[:-1]:
-        if coord.startswith(signal_name(b) + "_"):
+        if signal_name(b) == prefix and suffix in ("x", "y", "z", "roll", "pitch", "yaw"):
             return b
     return coord
 
