@@ -242,3 +242,33 @@ def test_legal_values_are_unchanged():
     assert b.mass == sp.Rational(1189, 1000)
     assert b.location[2] == sp.Symbol("h")
     assert math.isclose(float(symeom.derive(_block()).K[0, 0]), 10.0)
+
+
+# ------------------------------------------------------------------------ Equations.subs
+@pytest.fixture(scope="module")
+def block_with_assumptions():
+    """m x'' + k x = 0 with m, k positive symbols and a gravity g that drops out of K."""
+    m, k, g = sp.Symbol("m", positive=True), sp.Symbol("k", positive=True), sp.Symbol("g")
+    s = System("block")
+    b = s.add(Body("block", mass=m, location=(0, 0, 1)))
+    s.add(weight(b, g))
+    s.add(RigidPoint("slider", (b, "ground"), (0, 0, 1), forces=2, moments=3, axis=(0, 0, 1)))
+    s.add(Spring("spring", (b, "ground"), ((0, 0, 1), (0, 0, 0)), stiffness=k))
+    return symeom.derive(s)
+
+
+def test_subs_by_name_matches_symbols_with_assumptions(block_with_assumptions):
+    eqs = block_with_assumptions
+    assert eqs.subs({"m": 2}).M == sp.Matrix([[2]])  # before: silently unchanged (m)
+    assert eqs.subs({sp.Symbol("k"): 3}).K == sp.Matrix([[3]])  # a Symbol without assumptions
+    assert eqs.subs({"g": 9.81}).K == eqs.K  # the model's own symbol, dropped out: accepted
+
+
+def test_subs_unknown_name_and_bad_value_raise(block_with_assumptions):
+    with pytest.raises(ParameterError, match=r"model 'block'.*unknown symbol\(s\) mm.*"
+                                             r"symbols are g, k, m"):
+        block_with_assumptions.subs({"mm": 2})
+    with pytest.raises(ParameterError, match=r"'m' must be a real number.*string '2'"):
+        block_with_assumptions.subs({"m": "2"})
+    with pytest.raises(NonFiniteError, match=r"'k' is not finite"):
+        block_with_assumptions.subs({"k": NAN})

@@ -159,7 +159,7 @@ def item_symbols(items) -> set[sp.Symbol]:
     out: set[sp.Symbol] = set()
 
     def visit(v):
-        if isinstance(v, sp.Basic):
+        if isinstance(v, sp.Basic | sp.MatrixBase):
             out.update(v.free_symbols)
         elif isinstance(v, list | tuple | set | frozenset):
             for e in v:

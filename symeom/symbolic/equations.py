@@ -220,13 +220,54 @@ class Equations:
 
     # ---------------------------------------------------------- evaluation
     def subs(self, values: dict) -> Equations:
-        """A copy with symbols replaced (keys: symbols or names)."""
-        rep = {}
+        """A copy with symbols replaced by values.
+
+        Parameters
+        ----------
+        values : dict
+            Keys are symbol names or symbols, matched **by name** against the
+            model's own symbols (those of the matrices, the declared parameters
+            and the items of the system), so ``{"m": 2}`` replaces the model's
+            ``m`` whatever its assumptions (``positive=True`` ...).  Values are
+            real numbers or SymPy expressions.
+
+        Raises
+        ------
+        ParameterError
+            For a name that is none of the model's symbols, or a value that is
+            not a real number or expression (a string, say).
+        NonFiniteError
+            For NaN or infinity.
+        """
+        from ..errors import ParameterError
+        from ..items._base import item_symbols
+        from ..parameters import to_sympy
+
+        symbols = set(self.free_symbols) | {p.symbol for p in self.parameters}
+        if self.system is not None:
+            symbols |= item_symbols(self.system.items)
+        own: dict[str, list[sp.Symbol]] = {}
+        for sym in sorted(symbols, key=sp.default_sort_key):
+            own.setdefault(sym.name, []).append(sym)
+        rep, unknown = {}, []
         for k, v in values.items():
-            key = k if isinstance(k, sp.Symbol) else sp.Symbol(str(k), real=True)
-            rep[key] = v
+            name = k.name if isinstance(k, sp.Symbol) else str(k)
+            if name not in own:
+                unknown.append(name)
+                continue
+            checked = to_sympy(v, None, f"model {self.name!r}: the value of {name!r}",
+                               ParameterError)
+            value = sp.sympify(v) if isinstance(v, float) else checked
+            # the very symbol when it is the model's, else every model symbol of that name
+            for target in [k] if k in symbols else own[name]:
+                rep[target] = value
+        if unknown:
+            raise ParameterError(
+                None, f"model {self.name!r}: subs: unknown symbol(s) {', '.join(sorted(unknown))};"
+                      f" the model's symbols are {', '.join(sorted(own)) or '(none)'}")
         new = {n: m.xreplace(rep) for n, m in self.matrices().items()}
-        kept = [p for p in self.parameters if p.symbol not in rep]
+        names = {s.name for s in rep}
+        kept = [p for p in self.parameters if p.name not in names]
         return Equations(
             **{**self.__dict__, **new, "parameters": kept},
         )
