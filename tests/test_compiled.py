@@ -17,7 +17,7 @@ import pytest
 import sympy as sp
 
 from symeom import Equations
-from symeom.errors import NonFiniteError, ParameterError, SingularMassError
+from symeom.errors import BadPointsWarning, NonFiniteError, ParameterError, SingularMassError
 from symeom.numeric import CompiledModel, compile_equations, sweep_eigenvalues
 from symeom.parameters import Parameter
 from symeom.symbolic import speed_polynomial
@@ -364,21 +364,33 @@ def test_non_numeric_and_non_finite_parameter_is_named():
 
 
 def test_non_finite_result_names_matrix_and_values():
+    """One point raises; in a batch the bad point is NaN, named in a warning, and the
+    other points equal their single-point results."""
     num = yaw_plane().compile()
     with pytest.raises(NonFiniteError, match="matrix C is not finite.*u=0.0"):
         num.matrices(u=0.0)
-    with pytest.raises(NonFiniteError, match="matrix C .*u=0.0.*batch index \\(2,\\)"):
-        num.eigenvalues(u=[10.0, 5.0, 0.0, 3.0])  # speed path
-    with pytest.raises(NonFiniteError, match="matrix C .*u=0.0.*batch index \\(1,\\)"):
-        num.state_space(u=[10.0, 0.0], m=[1500.0, 1500.0])  # general path
+    with pytest.raises(NonFiniteError, match="matrix C is not finite.*u=0.0"):
+        num.eigenvalues(u=0.0)
+    speeds = [10.0, 5.0, 0.0, 3.0]
+    with pytest.warns(BadPointsWarning, match="1 of 4 points.*matrix C .*u=0.0.*"
+                                              "batch index \\(2,\\)"):
+        eig = num.eigenvalues(u=speeds)  # speed path
+    assert np.isnan(eig[2]).all()
+    for i in (0, 1, 3):
+        np.testing.assert_allclose(eig[i], num.eigenvalues(u=speeds[i]), rtol=1e-12)
+    with pytest.warns(BadPointsWarning, match="matrix C .*u=0.0.*batch index \\(1,\\)"):
+        ss = num.state_space(u=[10.0, 0.0], m=[1500.0, 1500.0])  # general path
+    assert all(np.isnan(m[1]).all() for m in ss)
+    np.testing.assert_allclose(ss.A[0], num.state_space(u=10.0, m=1500.0).A, rtol=1e-12)
 
 
 def test_singular_mass_matrix_is_named():
     num = quarter_car().compile()
     with pytest.raises(SingularMassError, match="mass matrix M is singular at ms=0.0, mu=40.0"):
         num.state_space(ms=0.0)
-    with pytest.raises(SingularMassError, match="ms=0.0.*batch index \\(1,\\)"):
-        num.eigenvalues(ms=[400.0, 0.0, 300.0])
+    with pytest.warns(BadPointsWarning, match="M is singular at ms=0.0.*batch index \\(1,\\)"):
+        eig = num.eigenvalues(ms=[400.0, 0.0, 300.0])
+    assert np.isnan(eig[1]).all() and np.isfinite(eig[[0, 2]]).all()
     assert num.matrices(ms=0.0).M[0, 0] == 0.0  # the matrices themselves are fine
 
 

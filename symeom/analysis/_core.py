@@ -21,7 +21,10 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["LinearSystem", "as_linear_system", "is_compiled_model", "resolve_indices"]
+__all__ = [
+    "LinearSystem", "as_linear_system", "is_compiled_model", "linear_system", "resolve_indices",
+    "state_matrix",
+]
 
 
 def is_compiled_model(obj: Any) -> bool:
@@ -202,9 +205,52 @@ def as_linear_system(sys: Any, **params: Any) -> LinearSystem:
     )
 
 
+def linear_system(
+    sys: Any,
+    inputs: Sequence[str | int] | str | int | None = None,
+    outputs: Sequence[str | int] | str | int | None = None,
+    **params: Any,
+) -> LinearSystem:
+    """:func:`as_linear_system` of the chosen inputs and outputs only.
+
+    A compiled model with ``subsystem`` (symeom's numeric models) evaluates just those
+    rows and columns, so an output that is not finite at these parameter values (an angle
+    of attack ``w / u`` at ``u = 0``, say) does not prevent the others.
+    """
+    if is_compiled_model(sys) and hasattr(sys, "subsystem") and (
+        inputs is not None or outputs is not None
+    ):
+        iu = None if inputs is None else resolve_indices(inputs, list(sys.inputs), "input")
+        iy = None if outputs is None else resolve_indices(outputs, list(sys.outputs), "output")
+        return as_linear_system(sys.subsystem(iu, iy), **params)
+    return as_linear_system(sys, **params).select(inputs, outputs)
+
+
+def state_matrix(sys: Any, **params: Any) -> np.ndarray:
+    """The state matrix ``A`` only (shape ``S + (n, n)``); for symeom's compiled models
+    without evaluating the output matrices (which ``A`` does not need)."""
+    if is_compiled_model(sys) and hasattr(sys, "subsystem"):
+        return np.asarray(sys.subsystem([], []).state_space(**params).A)
+    return as_linear_system(sys, **params).A
+
+
 def batched_eigvals(sys: Any, **params: Any) -> np.ndarray:
-    """Eigenvalues, shape ``S + (n,)``, using ``sys.eigenvalues`` when the model has it."""
+    """Eigenvalues, shape ``S + (n,)``, using ``sys.eigenvalues`` when the model has it.
+
+    Points of a batch where ``A`` cannot be formed are NaN (the compiled model warns);
+    only ``A`` is needed, not the output matrices.
+    """
     if is_compiled_model(sys) and hasattr(sys, "eigenvalues"):
         return np.asarray(sys.eigenvalues(**params))
-    lin = as_linear_system(sys, **params)
-    return np.linalg.eigvals(lin.A)
+    return finite_eigvals(state_matrix(sys, **params))
+
+
+def finite_eigvals(A: np.ndarray) -> np.ndarray:
+    """Eigenvalues of a stack of matrices; NaN where a matrix is not finite (a bad point)."""
+    A = np.asarray(A)
+    finite = np.isfinite(A).all(axis=(-2, -1))
+    if finite.all():
+        return np.linalg.eigvals(A)
+    out = np.full(A.shape[:-1], np.nan, dtype=complex)
+    out[finite] = np.linalg.eigvals(A[finite])
+    return out

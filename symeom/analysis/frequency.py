@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ._core import LinearSystem, as_linear_system, resolve_indices
+from ._core import LinearSystem, finite_eigvals, linear_system, resolve_indices
 
 __all__ = [
     "FrequencyResponse",
@@ -70,6 +70,16 @@ def evaluate_transfer(
         return np.broadcast_to(D[..., None], D.shape + (s.size,)).astype(complex)
     if method not in ("auto", "modal", "solve"):
         raise ValueError("method must be 'auto', 'modal' or 'solve'")
+    if batch:
+        finite = np.ones(batch, bool)
+        for X in (A, B, C, D):
+            finite &= np.isfinite(X).all(axis=(-2, -1))
+        if not finite.all():  # bad points of a batch (NaN from the model): NaN responses
+            out = np.full(batch + (C.shape[-2], B.shape[-1], s.size), np.nan, dtype=complex)
+            if finite.any():
+                out[finite] = evaluate_transfer(A[finite], B[finite], C[finite], D[finite], s,
+                                                method)
+            return out
     if method in ("auto", "modal"):
         lam, V = np.linalg.eig(A)
         # eig's columns have unit norm, so cond(V) <= n^(n/2) / |det V| (Hadamard): a cheap
@@ -312,7 +322,7 @@ def frequency_response(
     >>> round(float(fr.magnitude[0, 0, 0]), 12), round(float(fr.phase_deg[0, 0, 0]), 9)
     (5.0, -90.0)
     """
-    lin = as_linear_system(sys_or_compiled, **params).select(inputs, outputs)
+    lin = linear_system(sys_or_compiled, inputs, outputs, **params)
     omega = _omega(lin, omega_rad_s, frequency_hz)
     G = evaluate_transfer(lin.A, lin.B, lin.C, lin.D, 1j * omega, method=method)
     return FrequencyResponse(omega, G, lin.inputs, lin.outputs, dict(params))
@@ -325,7 +335,7 @@ def _omega(lin: LinearSystem, omega_rad_s: Any, frequency_hz: Any) -> np.ndarray
         return 2 * np.pi * np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if omega_rad_s is not None:
         return np.atleast_1d(np.asarray(omega_rad_s, dtype=float))
-    return 2 * np.pi * default_frequency_grid_hz(np.linalg.eigvals(lin.A).ravel())
+    return 2 * np.pi * default_frequency_grid_hz(finite_eigvals(lin.A).ravel())
 
 
 def wheelbase_filter(

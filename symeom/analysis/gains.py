@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 import scipy.linalg
 
-from ._core import as_linear_system, resolve_indices
+from ._core import as_linear_system, linear_system, resolve_indices
 from .modal import IMAG_TOL, modal_order
 
 __all__ = ["ModeShapes", "dc_gain", "hankel_singular_values", "mode_shapes",
@@ -102,7 +102,7 @@ def mode_shapes(
     >>> ms.coordinates, complex(ms.shapes[0, 0])
     (['x'], (0.5+0j))
     """
-    lin = as_linear_system(sys_or_compiled, **params)
+    lin = linear_system(sys_or_compiled, [], [], **params)  # only A is needed
     lin.require_unbatched("mode_shapes")
     lam, V = np.linalg.eig(lin.A)
     order = modal_order(lam, imag_tol)
@@ -157,7 +157,7 @@ def dc_gain(
     >>> dc_gain(sys)
     array([[1.]])
     """
-    lin = as_linear_system(sys_or_compiled, **params).select(inputs, outputs)
+    lin = linear_system(sys_or_compiled, inputs, outputs, **params)
     A = lin.A
     if A.shape[-1] == 0:
         return np.array(lin.D, dtype=float)
@@ -207,7 +207,7 @@ def transmission_zeros(
     >>> np.round(transmission_zeros(sys), 12)
     array([0.+0.j])
     """
-    lin = as_linear_system(sys_or_compiled, **params).select(inputs, outputs)
+    lin = linear_system(sys_or_compiled, inputs, outputs, **params)
     lin.require_unbatched("transmission_zeros")
     n, m, p = lin.A.shape[0], lin.B.shape[1], lin.C.shape[0]
     if m != p:

@@ -21,7 +21,7 @@ from typing import Any, NamedTuple
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ._core import as_linear_system
+from ._core import state_matrix
 
 __all__ = [
     "ModalRow",
@@ -334,9 +334,14 @@ class ModalTable:
 
 
 def _eigvals_unbatched(sys: Any, what: str, **params: Any) -> np.ndarray:
-    lin = as_linear_system(sys, **params)
-    lin.require_unbatched(what)
-    return np.linalg.eigvals(lin.A)
+    # only A is needed: an output matrix that is not finite here does not matter
+    A = state_matrix(sys, **params)
+    if A.ndim > 2:
+        raise ValueError(
+            f"{what} needs scalar parameter values; got parameter arrays giving batch "
+            f"shape {A.shape[:-2]} (use symeom.analysis.sweep for parameter grids)"
+        )
+    return np.linalg.eigvals(A)
 
 
 def modal_table(sys_or_compiled: Any, imag_tol: float = IMAG_TOL, **params: Any) -> ModalTable:

@@ -8,15 +8,68 @@ from typing import Any
 import numpy as np
 from scipy.optimize import brentq
 
-from ._core import batched_eigvals, is_compiled_model
+from ._core import batched_eigvals, finite_eigvals, is_compiled_model, state_matrix
 from .modal import modal_order
 
-__all__ = ["CriticalSpeed", "critical_speed", "stability_margin"]
+__all__ = ["CriticalSpeed", "critical_speed", "stability_margin", "structural_zero_roots"]
 
 
-def _max_real(s: np.ndarray, zero_tol: float) -> np.ndarray:
-    re = np.where(np.abs(s) <= zero_tol, -np.inf, s.real)
-    return np.max(re, axis=-1) if s.shape[-1] else np.full(s.shape[:-1], -np.inf)
+def _max_real(s: np.ndarray, zero_tol: float, zeros: np.ndarray | None = None) -> np.ndarray:
+    """``max Re(s)`` without the roots ``|s| <= zero_tol`` and, per point, the ``zeros``
+    roots of smallest modulus (the structural zero roots); NaN where ``s`` is NaN."""
+    s = np.asarray(s, dtype=complex)
+    ignore = np.abs(s) <= zero_tol
+    if zeros is not None and np.any(zeros):
+        rank = np.argsort(np.argsort(np.abs(s), axis=-1, kind="stable"), axis=-1)
+        ignore |= rank < np.asarray(zeros)[..., None]
+    re = np.where(ignore, -np.inf, s.real)
+    out = np.max(re, axis=-1) if s.shape[-1] else np.full(s.shape[:-1], -np.inf)
+    return np.where(np.isnan(s).any(axis=-1), np.nan, out) if s.shape[-1] else out
+
+
+def structural_zero_roots(A: np.ndarray, rtol: float = 1e-11) -> np.ndarray:
+    """Number of structural zero eigenvalues of ``A`` (per matrix of a stack).
+
+    That is the dimension of the generalized null space ``ker A^n``, found by rank
+    tests: ``ker A`` from the singular values of ``A``, then ``ker A^(k+1) =
+    ker((I - N_k N_k^H) A)`` until it stops growing.  Each test counts singular values
+    below ``rtol * n * ||A||`` (of the balanced ``A``), so it does not depend on the
+    scale of the numbers.  Rounding moves a defective pair of zero roots to about
+    ``sqrt(eps ||A||)``, far above any fixed tolerance on the eigenvalues, but leaves
+    the singular values at ``eps ||A||``: an ignorable lateral position and heading of a
+    vehicle, say, are found for what they are.
+
+    Parameters
+    ----------
+    A : ndarray, shape ``S + (n, n)``
+    rtol : float
+        Relative tolerance of the rank tests.
+
+    Returns
+    -------
+    ndarray of int, shape ``S`` (0 where ``A`` is not finite)
+    """
+    from scipy.linalg import matrix_balance
+
+    A = np.asarray(A, dtype=float)
+    n = A.shape[-1]
+    flat = A.reshape((-1, n, n))
+    out = np.zeros(flat.shape[0], dtype=int)
+    for k, a in enumerate(flat):
+        if n == 0 or not np.isfinite(a).all():
+            continue
+        a = matrix_balance(a, permute=False, separate=False)[0]
+        tol = rtol * n * max(np.linalg.norm(a, 2), np.finfo(float).tiny)
+        basis = np.zeros((n, 0))
+        while basis.shape[1] < n:
+            proj = a - basis @ (basis.T @ a)
+            _, sv, vt = np.linalg.svd(proj)
+            dim = int(np.sum(sv <= tol))
+            if dim <= basis.shape[1]:
+                break
+            basis = vt[n - dim :].T
+        out[k] = basis.shape[1]
+    return out.reshape(A.shape[:-2])
 
 
 def stability_margin(sys_or_compiled: Any, zero_tol: float = 0.0, **params: Any) -> Any:
@@ -101,32 +154,38 @@ def critical_speed(
     high: float = 100.0,
     n: int = 200,
     tol: float = 1e-6,
-    zero_tol: float = 1e-8,
+    zero_tol: float = 0.0,
+    structural: bool = True,
     **params: Any,
 ) -> CriticalSpeed:
     """Smallest speed in ``[low, high]`` at which a root crosses into ``Re(s) > 0``.
 
     The largest real part ``f(u) = max Re(s(u))`` is evaluated on ``n`` equally spaced
-    speeds (one batched eigenvalue call); the first sign change from ``<= 0`` to ``> 0``
-    is bracketed and refined with :func:`scipy.optimize.brentq` to ``tol`` [m/s].
-    Roots with ``|s| <= zero_tol`` (rigid-body modes, pure integrators) are ignored.
+    speeds (one batched call); the first sign change from ``<= 0`` to ``> 0`` is
+    bracketed and refined with :func:`scipy.optimize.brentq` to ``tol`` [m/s].
+    Structural zero roots (rigid-body modes, ignorable coordinates such as a vehicle's
+    lateral position and heading, which rounding turns into a pair ``+-1e-8``) are
+    ignored: at each speed, as many roots of smallest modulus as
+    :func:`structural_zero_roots` finds in the state matrix.  Speeds where the model
+    cannot be evaluated (NaN, with the model's warning) are skipped.
 
     Parameters
     ----------
     compiled : compiled model
-        Must have the parameter ``speed`` and an ``eigenvalues(**params)`` method (or
-        ``state_space``).
+        Must have the parameter ``speed`` and a ``state_space(**params)`` method.
     speed : str
         Name of the speed parameter [m/s].
     low, high : float
-        Search range [m/s].
+        Search range [m/s]; ``low = 0`` is fine when ``A`` is finite there.
     n : int
         Number of grid points (the first crossing can be missed if two crossings fall
         within one grid interval).
     tol : float
         Absolute tolerance on the speed [m/s].
-    zero_tol : float
-        Eigenvalue magnitude [rad/s] below which roots are ignored.
+    zero_tol : float, default 0
+        Also ignore roots with ``|s| <= zero_tol`` [rad/s].
+    structural : bool, default True
+        Ignore the structural zero roots (see above).
     **params
         Other (scalar) parameter values.
 
@@ -149,29 +208,43 @@ def critical_speed(
         raise TypeError(f"{speed!r} is the swept speed; do not pass it as a parameter")
     if not low < high or n < 2:
         raise ValueError("need low < high and n >= 2")
-    grid = np.linspace(low, high, n)
-    s_grid = batched_eigvals(compiled, **{speed: grid}, **params)
-    f_grid = _max_real(s_grid, zero_tol)
+
+    def roots(u):
+        A = state_matrix(compiled, **{speed: u}, **params)
+        zeros = structural_zero_roots(A) if structural else None
+        return finite_eigvals(A), zeros
 
     def f(u: float) -> float:
-        return float(_max_real(batched_eigvals(compiled, **{speed: u}, **params), zero_tol))
+        s, zeros = roots(u)
+        return float(_max_real(s, zero_tol, zeros))
 
-    if f_grid[0] > 0:
-        u_c, unstable_low = float(low), True
+    grid = np.linspace(low, high, n)
+    s_grid, z_grid = roots(grid)
+    f_grid = _max_real(s_grid, zero_tol, z_grid)
+    ok = np.nonzero(np.isfinite(f_grid) | (f_grid == -np.inf))[0]
+    if ok.size == 0:
+        return CriticalSpeed(False, float("nan"), "", complex("nan"), float("nan"), -1, False,
+                             speed)
+    if f_grid[ok[0]] > 0:
+        u_c, unstable_low = float(grid[ok[0]]), True
     else:
-        above = np.nonzero(f_grid > 0)[0]
+        above = ok[f_grid[ok] > 0]
         if above.size == 0:
             return CriticalSpeed(
                 False, float("nan"), "", complex("nan"), float("nan"), -1, False, speed
             )
         i = int(above[0])
-        u_c = brentq(f, grid[i - 1], grid[i], xtol=tol, rtol=4 * np.finfo(float).eps)
+        j = int(ok[ok < i][-1])
+        u_c = brentq(f, grid[j], grid[i], xtol=tol, rtol=4 * np.finfo(float).eps)
         unstable_low = False
     # identify the crossing root just above the boundary
     u_probe = min(u_c + max(tol, 1e-9 * abs(u_c)), high) if not unstable_low else u_c
-    s_c = np.asarray(batched_eigvals(compiled, **{speed: u_c}, **params))
-    s_p = np.asarray(batched_eigvals(compiled, **{speed: u_probe}, **params))
-    re_p = np.where(np.abs(s_p) <= zero_tol, -np.inf, s_p.real)
+    s_c = roots(u_c)[0]
+    s_p, z_p = roots(u_probe)
+    ignore = np.abs(s_p) <= zero_tol
+    if z_p is not None and z_p:
+        ignore |= np.argsort(np.argsort(np.abs(s_p), kind="stable")) < int(z_p)
+    re_p = np.where(ignore, -np.inf, s_p.real)
     cand = s_p[int(np.argmax(re_p))]
     if cand.imag < 0:
         cand = np.conj(cand)

@@ -27,7 +27,9 @@ def track_eigenvalues(eigs: np.ndarray, axis: int = 0) -> np.ndarray:
     (:func:`scipy.optimize.linear_sum_assignment`), where ``λ_pred`` is the linear
     extrapolation ``2 λ_i - λ_{i-1}`` (``λ_0`` for the first step), which follows
     crossing branches better than the previous value alone.  The first point is sorted
-    with :func:`symeom.analysis.modal.modal_order`.
+    with :func:`symeom.analysis.modal.modal_order`.  Points with NaN eigenvalues (bad
+    points of a batched evaluation) stay NaN and are skipped: tracking resumes from the
+    last good point.
 
     Parameters
     ----------
@@ -58,14 +60,23 @@ def track_eigenvalues(eigs: np.ndarray, axis: int = 0) -> np.ndarray:
     shp = e.shape
     flat = e.reshape(shp[0], -1, shp[-1]).copy()  # (n0, M, n)
     n0, M, n = flat.shape
+    good = np.isfinite(flat).all(axis=-1)  # bad points (NaN) are left as they are
     for j in range(M):
-        flat[0, j] = flat[0, j][modal_order(flat[0, j])]
-    for i in range(1, n0):
-        pred = flat[i - 1] if i == 1 else 2 * flat[i - 1] - flat[i - 2]
-        for j in range(M):
-            cost = np.abs(pred[j][:, None] - flat[i, j][None, :])
-            _, col = linear_sum_assignment(cost)
-            flat[i, j] = flat[i, j][col]
+        last: list[int] = []  # the last good points along the axis
+        for i in range(n0):
+            if not good[i, j]:
+                continue
+            if not last:
+                flat[i, j] = flat[i, j][modal_order(flat[i, j])]
+            else:
+                k = last[-1]
+                pred = flat[k, j]
+                if len(last) > 1 and last[-2] == k - 1 and k == i - 1:
+                    pred = 2 * flat[k, j] - flat[k - 1, j]
+                cost = np.abs(pred[:, None] - flat[i, j][None, :])
+                _, col = linear_sum_assignment(cost)
+                flat[i, j] = flat[i, j][col]
+            last = last[-1:] + [i]
     return np.moveaxis(flat.reshape(shp), 0, axis)
 
 

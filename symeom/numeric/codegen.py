@@ -38,7 +38,9 @@ from sympy.printing.numpy import NumPyPrinter
 
 from .. import errors as _errors
 from ..errors import ParameterError
+from ..items._base import item_symbols
 from ..symbolic.speed import speed_polynomial
+from ._evaluation import _mass_problems, _NumericCore, _real_values
 from .runtime import (
     _RESERVED,
     MATRIX_NAMES,
@@ -59,12 +61,18 @@ _RUNTIME = (
     _errors.ParameterError,
     _errors.NonFiniteError,
     _errors.SingularMassError,
+    _errors.InertiaError,
+    _errors.ModelWarning,
+    _errors.BadPointsWarning,
     Matrices,
     StateSpaceMatrices,
     _bshape,
     _fit,
     _block,
     _sort_eigenvalues,
+    _real_values,
+    _mass_problems,
+    _NumericCore,
     NumericModel,
 )
 
@@ -260,13 +268,36 @@ def _docstring(eqs, table, shapes, powers, speed) -> str:
             "matrices evaluated once (``evaluation_path()`` tells which path is used)."
         )
         lines += textwrap.wrap(text, width=88) + [""]
+    dropped = dropped_symbols(eqs, table)
+    if dropped:
+        text = (f"Also accepted, without effect (symbols of the model that dropped out of the "
+                f"equations): {', '.join(dropped)}.")
+        lines += textwrap.wrap(text, width=88) + [""]
     lines += [
-        "Functions: ``matrices(**params)``, ``state_space(**params)``, ``ss(**params)``,",
-        "``eigenvalues(chunk=None, **params)`` (sorted by descending |s|, then descending Im s),",
-        "``evaluation_path(**params)``.  Only NumPy is imported at top level;",
-        "python-control is imported inside ``ss()``.",
+        "Functions (parameters are keywords only): ``matrices(**params)``,",
+        "``state_space(**params)``, ``ss(**params)`` (needs python-control),",
+        "``eigenvalues(**params)`` (sorted by descending |s|, then descending Im s; the",
+        "keyword ``chunk`` bounds the points evaluated at once unless a parameter has that",
+        "name), ``evaluation_path(**params)``.  Only NumPy is imported at top level;",
+        "python-control is imported inside ``ss()``.  A result is checked for what it needs",
+        "only; at a single point a failed check raises, in a batch the bad points are NaN",
+        "and a BadPointsWarning names them.",
     ]
     return "\n".join(_doc_escape(line) for line in lines) + "\n"
+
+
+def dropped_symbols(eqs, table) -> list[str]:
+    """Names of the system's symbols that are neither parameters nor in any matrix.
+
+    They dropped out of the equations (a gravity that only sets preloads, a
+    speed that no item of this variant uses): a numeric model accepts them as
+    keywords without effect, so one dictionary of values serves several variants.
+    """
+    system = getattr(eqs, "system", None)
+    if system is None:
+        return []
+    known = {p.name for p in table}
+    return sorted({s.name for s in item_symbols(system.items)} - known)
 
 
 def table_names_unused(eqs, table) -> list[str]:
@@ -339,6 +370,7 @@ def _source(eqs, *, allow_undeclared: bool, speed: str | None = "u") -> str:
     out.append(f"_DEPENDS = {tuple((n, deps[n]) for n in MATRIX_NAMES)!r}")
     out.append(f"_ZERO = {tuple(zero)!r}")
     out.append(f"_SPEED_POWERS = {speed_powers!r}")
+    out.append(f"_UNUSED = {tuple(dropped_symbols(eqs, table))!r}")
     out += ["", ""]
     out.append(_runtime_source().rstrip())
     out += ["", ""]
@@ -354,33 +386,33 @@ def _source(eqs, *, allow_undeclared: bool, speed: str | None = "u") -> str:
 
 _API = '''_MODEL = NumericModel(
     NAME, PARAMETERS, STATES, INPUTS, OUTPUTS, SHAPES, _DEPENDS, _ZERO, _kernel,
-    SPEED, _SPEED_POWERS, _speed_kernel,
+    SPEED, _SPEED_POWERS, _speed_kernel, _UNUSED,
 )
 
 
-def matrices(**params):
+def matrices(*args, **params):
     """All matrices ``M, C, K, F, G, R, S, Cq, Cv, Ca, D`` (shapes in the module docstring)."""
-    return _MODEL.matrices(**params)
+    return _MODEL.matrices(*args, **params)
 
 
-def state_space(**params):
+def state_space(*args, **params):
     """``A, B, C, D`` of ``x' = A x + B u``, ``y = C x + D u`` with ``x = [q, v - M^-1 G u]``."""
-    return _MODEL.state_space(**params)
+    return _MODEL.state_space(*args, **params)
 
 
-def ss(**params):
+def ss(*args, **params):
     """A python-control ``StateSpace`` with named states, inputs and outputs (scalars only)."""
-    return _MODEL.ss(**params)
+    return _MODEL.ss(*args, **params)
 
 
-def eigenvalues(chunk=None, **params):
+def eigenvalues(*args, **params):
     """Eigenvalues of ``A`` [1/s], shape ``(..., nx)``: descending |s|, then descending Im s."""
-    return _MODEL.eigenvalues(chunk, **params)
+    return _MODEL.eigenvalues(*args, **params)
 
 
-def evaluation_path(**params):
+def evaluation_path(*args, **params):
     """``"speed-polynomial"`` or ``"general"``: how ``matrices`` evaluates these values."""
-    return _MODEL.evaluation_path(**params)
+    return _MODEL.evaluation_path(*args, **params)
 '''
 
 

@@ -89,6 +89,7 @@ class CompiledModel(NumericModel):
             ns["SPEED"],
             ns["_SPEED_POWERS"],
             ns["_speed_kernel"],
+            ns["_UNUSED"],
         )
         self.source = source
         self.equations = eqs
@@ -129,7 +130,12 @@ def compile_equations(eqs, backend: str = "numpy", speed: str | None = "u") -> C
     -------
     CompiledModel
         Parameters: ``eqs.parameters`` in order with their defaults and units,
-        then every further free symbol by name, without default.
+        then every further free symbol by name, without default.  Symbols of
+        the system that dropped out of the equations (say ``h``, ``g`` or ``u``
+        in a variant that does not use them) are accepted as keywords without
+        effect, so one dictionary of values serves several variants; a name
+        that is none of the model's symbols raises
+        :class:`~symeom.errors.ParameterError`.
 
     Raises
     ------
@@ -154,10 +160,11 @@ def _rebuild(eqs, source: str) -> CompiledModel:
     return CompiledModel(eqs, source, namespace)
 
 
-def sweep_eigenvalues(num: NumericModel, chunk: int | None = None, **params) -> np.ndarray:
+def sweep_eigenvalues(num: NumericModel, /, **params) -> np.ndarray:
     """Eigenvalues over a long sweep in chunks of ``chunk`` points (bounded memory).
 
-    Same as ``num.eigenvalues(chunk, **params)``; see
+    Same as ``num.eigenvalues(**params)``, ``chunk`` included (a keyword; a
+    model parameter of that name takes precedence); see
     :meth:`NumericModel.eigenvalues`.  Chunks run along the first batch axis.
 
     Returns
@@ -165,4 +172,4 @@ def sweep_eigenvalues(num: NumericModel, chunk: int | None = None, **params) -> 
     numpy.ndarray of complex, shape (..., nx)
         Eigenvalues [1/s]: descending ``|s|``, then descending imaginary part.
     """
-    return num.eigenvalues(chunk, **params)
+    return num.eigenvalues(**params)

@@ -1,101 +1,70 @@
 """The runtime of numeric models: evaluation, state space, eigenvalues.
 
-Everything in this module is copied verbatim (with :func:`inspect.getsource`)
-into every generated module by :mod:`symeom.numeric.codegen`, so it may use
-only NumPy, ``NamedTuple`` and the error classes, never SymPy or the rest of
-symeom.  :class:`symeom.numeric.compiled.CompiledModel` subclasses
+Everything in this module and in :mod:`symeom.numeric._evaluation` is copied
+verbatim (with :func:`inspect.getsource`) into every generated module by
+:mod:`symeom.numeric.codegen`, so it may use only NumPy, ``NamedTuple``, the
+error classes and (imported where it is used) ``warnings``, never SymPy or the
+rest of symeom.  :class:`symeom.numeric.compiled.CompiledModel` subclasses
 :class:`NumericModel`, so a compiled model and a generated module run the same
 code.
+
+What is checked
+---------------
+* Parameters are keywords only; a positional argument, an unknown name, a
+  string, a complex value (its imaginary part would be dropped silently), NaN
+  or infinity is refused with a :class:`~symeom.errors.ParameterError` /
+  :class:`~symeom.errors.NonFiniteError` naming the parameter.  Names of the
+  model's symbols that dropped out of the equations are accepted and ignored.
+* Each result is checked for what it needs only: ``eigenvalues`` needs
+  ``M, C, K, R, S`` (not the output matrices), ``state_space`` and ``ss``
+  need all of them, a :meth:`NumericModel.subsystem` only its own rows and
+  columns.  The mass matrix must be finite, positive semi-definite (a negative
+  mass gives an :class:`~symeom.errors.InertiaError`) and regular.
+* At a single point a failed check raises, naming the matrix and the
+  parameter values.  In a batch the bad points are NaN in every result and one
+  :class:`~symeom.errors.BadPointsWarning` names them; the other points are
+  computed as usual.
+* Runtime options (``chunk`` of :meth:`NumericModel.eigenvalues`) never shadow
+  a model parameter of the same name.
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import numpy as np
 
-from ..errors import NonFiniteError, ParameterError, SingularMassError
+from ..errors import NonFiniteError, ParameterError
+from ._evaluation import (
+    _RESERVED,
+    MATRIX_NAMES,
+    Matrices,
+    StateSpaceMatrices,
+    _block,
+    _bshape,
+    _fit,
+    _NumericCore,
+    _sort_eigenvalues,
+)
 
-__all__ = ["Matrices", "NumericModel", "StateSpaceMatrices"]
-
-#: The matrices of the structured form, in the order of :class:`Matrices`.
-MATRIX_NAMES = ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
-
-_RESERVED = {"np", "annotations", "NamedTuple"}
-
-
-class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
-    ``y = Cq q + Cv v + Ca v' + D u``.
-
-    Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
-    broadcast shape of the parameter values.
-    """
-
-    M: np.ndarray
-    C: np.ndarray
-    K: np.ndarray
-    F: np.ndarray
-    G: np.ndarray
-    R: np.ndarray
-    S: np.ndarray
-    Cq: np.ndarray
-    Cv: np.ndarray
-    Ca: np.ndarray
-    D: np.ndarray
+__all__ = ["MATRIX_NAMES", "Matrices", "NumericModel", "StateSpaceMatrices", "_RESERVED",
+           "_block", "_bshape", "_fit", "_sort_eigenvalues"]
 
 
-class StateSpaceMatrices(NamedTuple):
-    """Numeric state space ``x' = A x + B u``, ``y = C x + D u``.
-
-    States are ``x = [q, v - M^-1 G u]``.  Shapes ``(..., nx, nx)``,
-    ``(..., nx, nu)``, ``(..., ny, nx)``, ``(..., ny, nu)``.
-    """
-
-    A: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-    D: np.ndarray
-
-
-def _bshape(*arrays):
-    """Broadcast shape of the given arrays (``()`` for none)."""
-    return np.broadcast_shapes(*(np.shape(a) for a in arrays))
-
-
-def _fit(b, batch):
-    """``b`` broadcast to the batch shape (no copy, and no call when it already fits)."""
-    return b if b.shape[:-2] == batch else np.broadcast_to(b, batch + b.shape[-2:])
-
-
-def _block(rows):
-    """Assemble a block matrix from rows of ``(..., r, c)`` blocks with broadcasting."""
-    batch = np.broadcast_shapes(*(b.shape[:-2] for row in rows for b in row))
-    return np.concatenate(
-        [np.concatenate([_fit(b, batch) for b in row], axis=-1) for row in rows], axis=-2
-    )
-
-
-def _sort_eigenvalues(w):
-    """Sort eigenvalues along the last axis: descending ``|s|``, then descending ``Im s``.
-
-    Complex-conjugate pairs have equal modulus, so they are adjacent, the one
-    with positive imaginary part first.
-    """
-    w = np.asarray(w, dtype=complex)
-    order = np.lexsort((-w.imag, -np.abs(w)), axis=-1)
-    return np.take_along_axis(w, order, axis=-1)
-
-
-class NumericModel:
+class NumericModel(_NumericCore):
     """Fast numeric evaluation of one linear model.
 
     The model is ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.  Every method takes the parameters as
-    keyword arguments (SI units); each value may be a scalar or an array, and
-    arrays broadcast together: results are stacked with shape
+    keyword arguments only (SI units); each value may be a real scalar or array,
+    and arrays broadcast together: results are stacked with shape
     ``(..., rows, columns)``, ``...`` being the broadcast shape.  Parameters not
-    given take their defaults.
+    given take their defaults.  Names in ``unused`` (symbols of the model that
+    dropped out of the equations, e.g. a gravity that only sets preloads) are
+    accepted and change nothing, so one dictionary of values serves several
+    variants of a model; any other unknown name raises.
+
+    A result is checked for what it needs only (see the module docstring): at a
+    single point a failed check raises, in a batch the bad points are NaN and a
+    :class:`~symeom.errors.BadPointsWarning` names them.
 
     Parameters
     ----------
@@ -121,6 +90,8 @@ class NumericModel:
     speed_kernel : callable, optional
         ``speed_kernel(*other_values)`` -> per matrix, the coefficient arrays of
         its ``speed_powers`` (all parameters but the speed, scalars).
+    unused : sequence of str, optional
+        Names accepted as keywords without effect (they are in no matrix).
     """
 
     #: Points per chunk of :meth:`eigenvalues`, in units of ``nx**2`` matrix entries.
@@ -140,11 +111,13 @@ class NumericModel:
         speed=None,
         speed_powers=None,
         speed_kernel=None,
+        unused=(),
     ):
         self.name = name
         self.parameter_table = tuple(tuple(p) for p in parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
         self._index = {n: i for i, n in enumerate(self.parameter_names)}
+        self.unused_names = tuple(n for n in unused if n not in self._index)
         self.states = list(states)
         self.inputs = list(inputs)
         self.outputs = list(outputs)
@@ -155,74 +128,14 @@ class NumericModel:
         self.speed = speed if speed_kernel is not None else None
         self._speed_powers = dict(speed_powers) if speed_kernel is not None else None
         self._speed_kernel = speed_kernel
-
-    # ------------------------------------------------------------------ parameters
-    def _error(self, cls, problem):
-        """An exception ``cls`` whose message starts with the model name."""
-        return cls(None, f"model {self.name!r}: {problem}")
+        self._rows = None  # output rows of a subsystem (None: all)
+        self._cols = None  # input columns of a subsystem (None: all)
 
     def defaults(self):
         """Default value of every parameter (None: no default), by name."""
         return {p[0]: p[1] for p in self.parameter_table}
 
-    def _values(self, params):
-        """Resolve keyword values to float arrays, in kernel order; also the batch shape."""
-        unknown = [k for k in params if k not in self._index]
-        if unknown:
-            raise self._error(
-                ParameterError,
-                f"unknown parameter(s) {', '.join(repr(k) for k in unknown)}; "
-                f"known: {', '.join(self.parameter_names)}",
-            )
-        values, missing = [], []
-        for pname, default, unit, _ in self.parameter_table:
-            given = params.get(pname, default)
-            if given is None:
-                missing.append(pname)
-                continue
-            try:
-                value = np.asarray(given, dtype=float)
-            except (TypeError, ValueError) as exc:
-                raise self._error(
-                    ParameterError,
-                    f"parameter {pname!r} [{unit}] must be a real number or array, got {given!r}",
-                ) from exc
-            if not np.isfinite(value).all():
-                raise self._error(NonFiniteError, f"parameter {pname!r} is not finite: {given!r}")
-            values.append(value)
-        if missing:
-            raise self._error(
-                ParameterError,
-                f"no value for parameter(s) {', '.join(repr(m) for m in missing)}, "
-                "which have no default: pass them as keywords",
-            )
-        try:
-            batch = np.broadcast_shapes(*(v.shape for v in values))
-        except ValueError:
-            named = zip(self.parameter_names, values, strict=True)
-            shapes = ", ".join(f"{n} {v.shape}" for n, v in named if v.ndim)
-            raise self._error(
-                ParameterError, f"parameter arrays do not broadcast together: {shapes}"
-            ) from None
-        return values, batch
-
-    def _point(self, values, names, shape, index):
-        """``name=value`` text of the parameters ``names`` at ``index`` of ``shape``."""
-        parts = []
-        for n in names:
-            v = np.broadcast_to(values[self._index[n]], shape)[index]
-            parts.append(f"{n}={float(v)!r}")
-        where = f" (batch index {tuple(int(i) for i in index)})" if shape else ""
-        return (", ".join(parts) if parts else "the constant values") + where
-
-    # ------------------------------------------------------------------ evaluation
-    def _use_speed_path(self, values):
-        if self._speed_kernel is None:
-            return False
-        i = self._index[self.speed]
-        return values[i].ndim > 0 and all(v.ndim == 0 for j, v in enumerate(values) if j != i)
-
-    def evaluation_path(self, **params):
+    def evaluation_path(self, *args, **params):
         """Which evaluation :meth:`matrices` uses for these values.
 
         Returns
@@ -232,48 +145,11 @@ class NumericModel:
             is an array and every other parameter is a scalar: the stack is then
             ``sum_k C_k u**k`` of coefficient matrices evaluated once.
         """
+        self._keywords_only(args, "evaluation_path")
         values, _ = self._values(params)
         return "speed-polynomial" if self._use_speed_path(values) else "general"
 
-    def _speed_matrices(self, values):
-        i = self._index[self.speed]
-        speed = values[i][..., None, None]
-        coefficients = self._speed_kernel(*(v for j, v in enumerate(values) if j != i))
-        powers = {}
-        out = []
-        for name, coeffs in zip(Matrices._fields, coefficients, strict=True):
-            total = None
-            for p, c in zip(self._speed_powers[name], coeffs, strict=True):
-                if p == 0:
-                    term = c
-                else:
-                    if p not in powers:
-                        powers[p] = speed**p
-                    term = c * powers[p]
-                total = term if total is None else total + term
-            out.append(np.zeros(self.shapes[name]) if total is None else total)
-        return out
-
-    def _evaluate(self, values):
-        """All matrices, each at the batch shape of the parameters it depends on."""
-        with np.errstate(all="ignore"):
-            if self._use_speed_path(values):
-                mats = Matrices(*self._speed_matrices(values))
-            else:
-                mats = Matrices(*self._kernel(*values))
-        for name, m in zip(Matrices._fields, mats, strict=True):
-            bad = ~np.isfinite(m)
-            if bad.any():
-                first = tuple(np.argwhere(bad)[0])
-                index, entry = first[:-2], first[-2:]
-                raise self._error(
-                    NonFiniteError,
-                    f"matrix {name} is not finite (entry [{entry[0]}, {entry[1]}]) at "
-                    + self._point(values, self._depends[name], m.shape[:-2], index),
-                )
-        return mats
-
-    def matrices(self, **params):
+    def matrices(self, *args, **params):
         """All matrices of the model at the given parameter values.
 
         Parameters
@@ -286,49 +162,13 @@ class NumericModel:
         Matrices
             ``M, C, K, F, G, R, S, Cq, Cv, Ca, D``, each of shape
             ``(..., rows, columns)`` with ``...`` the broadcast parameter shape
-            (constant and zero matrices included).
+            (constant and zero matrices included).  In a batch, points where a
+            matrix is not finite or ``M`` is not positive semi-definite are NaN.
         """
+        self._keywords_only(args, "matrices")
         values, batch = self._values(params)
-        mats = self._evaluate(values)
-        return Matrices(*(np.array(np.broadcast_to(m, batch + m.shape[-2:])) for m in mats))
-
-    def _solve_mass(self, mats, values, rhs):
-        """``M^-1 X`` for each ``X`` in ``rhs`` by one batched numeric solve."""
-        M = mats.M
-        nv = M.shape[-1]
-        widths = [r.shape[-1] for r in rhs]
-        batch = np.broadcast_shapes(M.shape[:-2], *(r.shape[:-2] for r in rhs))
-        if nv == 0:
-            return [np.zeros(batch + (0, w)) for w in widths]
-        B = np.concatenate([_fit(r, batch) for r in rhs], axis=-1)
-        k = B.shape[-1]
-        try:
-            with np.errstate(all="ignore"):
-                if M.ndim == 2 and B.ndim > 2:
-                    # One factorization of the constant M for the whole stack.
-                    flat = np.moveaxis(B, -2, 0).reshape(nv, -1)
-                    X = np.moveaxis(np.linalg.solve(M, flat).reshape((nv,) + batch + (k,)), 0, -2)
-                else:
-                    X = np.linalg.solve(_fit(M, batch), B)
-            singular = not np.isfinite(X).all()
-        except np.linalg.LinAlgError:
-            singular = True
-        if singular:
-            raise self._error(SingularMassError, self._singular_message(M, values))
-        out, start = [], 0
-        for w in widths:
-            out.append(X[..., start : start + w])
-            start += w
-        return out
-
-    def _singular_message(self, M, values):
-        with np.errstate(all="ignore"):
-            smallest = np.linalg.svd(M, compute_uv=False)
-        bad = ~(smallest[..., -1] > smallest[..., 0] * M.shape[-1] * np.finfo(float).eps)
-        index = tuple(np.argwhere(bad)[0]) if bad.any() else tuple(0 for _ in M.shape[:-2])
-        return "mass matrix M is singular at " + self._point(
-            values, self._depends["M"], M.shape[:-2], index
-        )
+        mats, mask, problems = self._checked(values, batch, Matrices._fields, solve=False)
+        return Matrices(*self._finish(mats, batch, mask, problems))
 
     def _state_space(self, mats, values, full=True):
         """A (and B, C, D when ``full``) at the batch shape of their dependencies."""
@@ -359,7 +199,7 @@ class NumericModel:
             B = _block([[np.zeros((nq, nu))], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
-    def state_space(self, **params):
+    def state_space(self, *args, **params):
         """Explicit state space ``x' = A x + B u``, ``y = C x + D u``.
 
         States are ``x = [q, v - M^-1 G u]``; ``M`` is solved numerically.
@@ -373,13 +213,41 @@ class NumericModel:
         -------
         StateSpaceMatrices
             ``A (..., nx, nx)``, ``B (..., nx, nu)``, ``C (..., ny, nx)``,
-            ``D (..., ny, nu)``.
+            ``D (..., ny, nu)``.  Every matrix is needed, so a non-finite output
+            matrix fails too; use :meth:`subsystem` for a part of the outputs.
         """
+        self._keywords_only(args, "state_space")
         values, batch = self._values(params)
-        ss = self._state_space(self._evaluate(values), values)
-        return StateSpaceMatrices(*(np.array(np.broadcast_to(m, batch + m.shape[-2:])) for m in ss))
+        mats, mask, problems = self._checked(values, batch, Matrices._fields)
+        ss = self._state_space(mats, values)
+        return StateSpaceMatrices(*self._finish(ss, batch, mask, problems))
 
-    def ss(self, **params):
+    def subsystem(self, inputs=None, outputs=None):
+        """The same model with only some inputs and outputs (indices, in the given order).
+
+        Its results need only the chosen rows and columns of ``F, G, Cq, Cv, Ca, D``: an
+        output that is not finite at some parameter values does not prevent the others
+        from being evaluated there.
+
+        Returns
+        -------
+        NumericModel
+        """
+        new = object.__new__(type(self))
+        new.__dict__.update(self.__dict__)
+        if inputs is not None:
+            cols = [int(i) for i in inputs]
+            base = self._cols if self._cols is not None else list(range(len(self.inputs)))
+            new._cols = [base[i] for i in cols]
+            new.inputs = [self.inputs[i] for i in cols]
+        if outputs is not None:
+            rows = [int(i) for i in outputs]
+            base = self._rows if self._rows is not None else list(range(len(self.outputs)))
+            new._rows = [base[i] for i in rows]
+            new.outputs = [self.outputs[i] for i in rows]
+        return new
+
+    def ss(self, *args, **params):
         """A python-control ``StateSpace`` with state, input and output names.
 
         Parameters
@@ -391,6 +259,7 @@ class NumericModel:
         -------
         control.StateSpace
         """
+        self._keywords_only(args, "ss")
         values, batch = self._values(params)
         if batch:
             arrays = [n for n, v in zip(self.parameter_names, values, strict=True) if v.ndim]
@@ -401,7 +270,7 @@ class NumericModel:
             )
         import control
 
-        A, B, C, D = self._state_space(self._evaluate(values), values)
+        A, B, C, D = self._state_space(self._checked(values, batch, Matrices._fields)[0], values)
         return control.ss(
             A,
             B,
@@ -413,37 +282,72 @@ class NumericModel:
             name=self.name,
         )
 
-    def eigenvalues(self, chunk=None, **params):
+    def _eigenvalues_part(self, values, batch, offset):
+        mats, mask, problems = self._checked(values, batch, ("M", "C", "K", "R", "S"), offset)
+        A = self._state_space(mats, values, full=False)
+        with np.errstate(all="ignore"):
+            finite = np.isfinite(A).all(axis=(-2, -1))
+        if not finite.all():  # overflow in M^-1 K, say
+            if not batch:
+                raise self._error(NonFiniteError, "state matrix A is not finite at "
+                                  + self._point(values, self.parameter_names, (), ()))
+            grown = np.broadcast_to(~finite, batch)
+            mask = grown if mask is None else mask | grown
+            problems = problems + [([(NonFiniteError, "state matrix A is not finite")],
+                                    int(grown.sum()))]
+            A = np.where(finite[..., None, None], A, 0.0)
+        w = _sort_eigenvalues(np.linalg.eigvals(A))
+        if mask is not None:
+            w = np.array(np.broadcast_to(w, batch + w.shape[-1:]))
+            w[mask] = np.nan
+        return w, mask, problems
+
+    def eigenvalues(self, *args, **params):
         """Eigenvalues of ``A`` [1/s] over the broadcast parameter shape.
 
         Sorted by descending modulus ``|s|``, then by descending imaginary part,
         so complex-conjugate pairs are adjacent (positive imaginary part first).
+        Only ``M, C, K, R, S`` are needed (not the output matrices).
 
         Parameters
         ----------
         chunk : int, optional
             Points evaluated at once along the first batch axis, which bounds
-            the memory of long sweeps.  Default: about ``2**20 / nx**2``.
+            the memory of long sweeps.  Default: about ``2**20 / nx**2``.  When the
+            model has a parameter named ``chunk``, the keyword is that parameter
+            (runtime options never shadow parameters); set :attr:`chunk_entries`
+            instead.
         **params : float or array_like
             Parameter values by name (SI units).
 
         Returns
         -------
         numpy.ndarray of complex, shape (..., nx)
+            NaN at bad points of a batch (with a :class:`BadPointsWarning`).
         """
+        self._keywords_only(args, "eigenvalues")
+        chunk = params.pop("chunk", None) if "chunk" not in self._index else None
+        if chunk is not None and (isinstance(chunk, bool) or not isinstance(chunk, int | np.integer)
+                                  or chunk < 1):
+            raise self._error(ParameterError, f"chunk must be a positive integer, got {chunk!r}")
         values, batch = self._values(params)
         nx = len(self.states)
         if not batch:
-            A = self._state_space(self._evaluate(values), values, full=False)
-            return _sort_eigenvalues(np.linalg.eigvals(A))
+            return self._eigenvalues_part(values, batch, 0)[0]
         out = np.empty(batch + (nx,), dtype=complex)
         per_row = int(np.prod(batch[1:], dtype=np.int64))
         if chunk is None:
             chunk = max(1, self.chunk_entries // max(nx * nx, 1))
         rows = max(1, int(chunk) // max(per_row, 1))
+        nbad, problems = 0, []
         for start in range(0, batch[0], rows):
             stop = min(start + rows, batch[0])
             part = [v[start:stop] if v.ndim == len(batch) and v.shape[0] > 1 else v for v in values]
-            A = self._state_space(self._evaluate(part), part, full=False)
-            out[start:stop] = _sort_eigenvalues(np.linalg.eigvals(A))
+            shape = (stop - start,) + batch[1:]
+            w, mask, found = self._eigenvalues_part(part, shape, start)
+            out[start:stop] = w
+            if mask is not None:
+                nbad += int(mask.sum())
+                problems += found
+        self._warn(problems, nbad, int(np.prod(batch)))
         return out

@@ -1,0 +1,378 @@
+"""Evaluation core of numeric models: parameter values, kernels and the checks of results.
+
+Split from :mod:`symeom.numeric.runtime` (whose module docstring says what is
+checked); like it, everything here is copied verbatim into every generated
+module, so it may use only NumPy, ``NamedTuple``, the error classes and
+(imported where it is used) ``warnings``.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from ..errors import (
+    BadPointsWarning,
+    InertiaError,
+    NonFiniteError,
+    ParameterError,
+    SingularMassError,
+)
+
+#: The matrices of the structured form, in the order of :class:`Matrices`.
+MATRIX_NAMES = ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
+
+_RESERVED = {"np", "annotations", "NamedTuple"}
+
+
+class Matrices(NamedTuple):
+    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    ``y = Cq q + Cv v + Ca v' + D u``.
+
+    Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
+    broadcast shape of the parameter values.
+    """
+
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+    F: np.ndarray
+    G: np.ndarray
+    R: np.ndarray
+    S: np.ndarray
+    Cq: np.ndarray
+    Cv: np.ndarray
+    Ca: np.ndarray
+    D: np.ndarray
+
+
+class StateSpaceMatrices(NamedTuple):
+    """Numeric state space ``x' = A x + B u``, ``y = C x + D u``.
+
+    States are ``x = [q, v - M^-1 G u]``.  Shapes ``(..., nx, nx)``,
+    ``(..., nx, nu)``, ``(..., ny, nx)``, ``(..., ny, nu)``.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+
+
+def _bshape(*arrays):
+    """Broadcast shape of the given arrays (``()`` for none)."""
+    return np.broadcast_shapes(*(np.shape(a) for a in arrays))
+
+
+def _fit(b, batch):
+    """``b`` broadcast to the batch shape (no copy, and no call when it already fits)."""
+    return b if b.shape[:-2] == batch else np.broadcast_to(b, batch + b.shape[-2:])
+
+
+def _block(rows):
+    """Assemble a block matrix from rows of ``(..., r, c)`` blocks with broadcasting."""
+    batch = np.broadcast_shapes(*(b.shape[:-2] for row in rows for b in row))
+    return np.concatenate(
+        [np.concatenate([_fit(b, batch) for b in row], axis=-1) for row in rows], axis=-2
+    )
+
+
+def _sort_eigenvalues(w):
+    """Sort eigenvalues along the last axis: descending ``|s|``, then descending ``Im s``.
+
+    Complex-conjugate pairs have equal modulus, so they are adjacent, the one
+    with positive imaginary part first.
+    """
+    w = np.asarray(w, dtype=complex)
+    order = np.lexsort((-w.imag, -np.abs(w)), axis=-1)
+    return np.take_along_axis(w, order, axis=-1)
+
+
+def _real_values(given):
+    """``given`` as a float array, or a text saying why it is not a real number/array."""
+    try:
+        value = np.asarray(given)
+    except (TypeError, ValueError):
+        return None, "a real number or array"
+    if np.iscomplexobj(value):
+        return None, ("real: complex values are not supported (their imaginary part would "
+                      "be dropped)")
+    if value.dtype.kind == "O":
+        if any(x is None or isinstance(x, str | bytes | bool) for x in value.ravel()):
+            return None, "a real number or array"
+        try:
+            value = value.astype(float)
+        except (TypeError, ValueError):
+            return None, "a real number or array"
+    elif value.dtype.kind not in "iuf":
+        return None, "a real number or array"
+    return value.astype(float, copy=False), ""
+
+
+def _mass_problems(M):
+    """Per point of the mass matrices ``M (..., n, n)``: 0 fine, 1 not finite, 2 not positive
+    semi-definite, 3 singular; and the smallest eigenvalue of the symmetric part."""
+    n = M.shape[-1]
+    finite = np.isfinite(M).all(axis=(-2, -1))
+    code = np.where(finite, 0, 1)
+    if n == 0:
+        return code, np.zeros(code.shape)
+    safe = np.where(finite[..., None, None], M, np.eye(n))
+    sym = (safe + np.swapaxes(safe, -1, -2)) / 2
+    scale = np.abs(safe).max(axis=(-2, -1))
+    symmetric = np.abs(safe - sym).max(axis=(-2, -1)) <= 1e-9 * scale
+    with np.errstate(all="ignore"):
+        if symmetric.all():
+            ev = np.linalg.eigvalsh(sym)
+            low, high = ev[..., 0], np.abs(ev).max(axis=-1)
+            negative = low < -1e-10 * high
+            singular = ~negative & (low <= high * n * np.finfo(float).eps)
+        else:  # not a mass matrix of symeom's; only regularity can be tested
+            sv = np.linalg.svd(safe, compute_uv=False)
+            low, negative = sv[..., -1], np.zeros(code.shape, bool)
+            singular = ~(sv[..., -1] > sv[..., 0] * n * np.finfo(float).eps)
+    code = np.where(finite & negative, 2, code)
+    code = np.where(finite & singular, 3, code)
+    return code, low
+
+
+
+class _NumericCore:
+    """Evaluation and checks behind :class:`NumericModel` (parameters, kernels, bad points)."""
+
+    def _error(self, cls, problem):
+        """An exception ``cls`` whose message starts with the model name."""
+        return cls(None, f"model {self.name!r}: {problem}")
+
+    def _keywords_only(self, args, method):
+        if args:
+            raise self._error(
+                ParameterError,
+                f"{method}() takes the parameters as keywords only, e.g. "
+                f"{method}({(self.parameter_names or ('name',))[0]}=...); got {len(args)} "
+                "positional argument(s)",
+            )
+
+    def _values(self, params):
+        """Resolve keyword values to float arrays, in kernel order; also the batch shape."""
+        unknown = [k for k in params if k not in self._index and k not in self.unused_names]
+        if unknown:
+            raise self._error(
+                ParameterError,
+                f"unknown parameter(s) {', '.join(repr(k) for k in unknown)}; "
+                f"known: {', '.join(self.parameter_names + self.unused_names)}",
+            )
+        values, extra, missing = [], [], []
+        table = list(self.parameter_table) + [(n, None, "", "") for n in self.unused_names]
+        for k, (pname, default, unit, _) in enumerate(table):
+            given = params.get(pname, default)
+            if given is None:
+                if k < len(self.parameter_table):
+                    missing.append(pname)
+                continue
+            value, need = _real_values(given)
+            if value is None:
+                label = f"{pname!r} [{unit}]" if unit else repr(pname)
+                raise self._error(ParameterError, f"parameter {label} must be {need}, "
+                                                  f"got {given!r}")
+            if not np.isfinite(value).all():
+                raise self._error(NonFiniteError, f"parameter {pname!r} is not finite: {given!r}")
+            (values if k < len(self.parameter_table) else extra).append(value)
+        if missing:
+            raise self._error(
+                ParameterError,
+                f"no value for parameter(s) {', '.join(repr(m) for m in missing)}, "
+                "which have no default: pass them as keywords",
+            )
+        try:
+            batch = np.broadcast_shapes(*(v.shape for v in values + extra))
+        except ValueError:
+            names = [n for n in self.parameter_names] + [n for n in self.unused_names
+                                                         if n in params]
+            shapes = ", ".join(f"{n} {v.shape}" for n, v in zip(names, values + extra,
+                                                                strict=True) if v.ndim)
+            raise self._error(
+                ParameterError, f"parameter arrays do not broadcast together: {shapes}"
+            ) from None
+        return values, batch
+
+    def _point(self, values, names, shape, index, offset=0):
+        """``name=value`` text of the parameters ``names`` at ``index`` of ``shape``."""
+        parts = []
+        for n in names:
+            v = np.broadcast_to(values[self._index[n]], shape)[index]
+            parts.append(f"{n}={float(v)!r}")
+        index = tuple(int(i) for i in index)
+        if index and shape[0] > 1:
+            index = (index[0] + offset,) + index[1:]
+        where = f" (batch index {index})" if shape else ""
+        return (", ".join(parts) if parts else "the constant values") + where
+
+    def _use_speed_path(self, values):
+        if self._speed_kernel is None:
+            return False
+        i = self._index[self.speed]
+        return values[i].ndim > 0 and all(v.ndim == 0 for j, v in enumerate(values) if j != i)
+
+    def _speed_matrices(self, values):
+        i = self._index[self.speed]
+        speed = values[i][..., None, None]
+        has_zero = not np.all(speed)
+        coefficients = self._speed_kernel(*(v for j, v in enumerate(values) if j != i))
+        powers = {}
+        out = []
+        for name, coeffs in zip(Matrices._fields, coefficients, strict=True):
+            total = None
+            for p, c in zip(self._speed_powers[name], coeffs, strict=True):
+                if p == 0:
+                    term = c
+                else:
+                    if p not in powers:
+                        powers[p] = speed**p
+                    term = c * powers[p]
+                    if p < 0 and has_zero:  # 0 * inf: the entries without u**p stay finite
+                        term = np.where(c != 0, term, 0.0)
+                total = term if total is None else total + term
+            out.append(np.zeros(self.shapes[name]) if total is None else total)
+        return out
+
+    def _evaluate(self, values):
+        """All matrices, each at the batch shape of the parameters it depends on (unchecked)."""
+        with np.errstate(all="ignore"):
+            if self._use_speed_path(values):
+                return Matrices(*self._speed_matrices(values))
+            return Matrices(*self._kernel(*values))
+
+    def _select(self, mats):
+        """The matrices of this (sub)system: the chosen output rows and input columns."""
+        rows, cols = self._rows, self._cols
+        if rows is None and cols is None:
+            return mats
+        d = mats._asdict()
+        if cols is not None:
+            for n in ("F", "G", "D"):
+                d[n] = d[n][..., :, cols]
+        if rows is not None:
+            for n in ("Cq", "Cv", "Ca", "D"):
+                d[n] = d[n][..., rows, :]
+        return Matrices(**d)
+
+    def _checked(self, values, batch, needs, offset=0, solve=True):
+        """Evaluate and check the matrices ``needs`` (M also regular when ``solve``).
+
+        Returns the matrices with every bad point made harmless (non-finite entries
+        zero, M the identity), the mask of bad points at ``batch`` (None if none) and the
+        problems found, ``(error class, [descriptions of up to 3 points], count)``.  At a
+        single point (``batch == ()``) the first problem is raised instead.
+        """
+        mats = self._select(self._evaluate(values))
+        problems, masks, fixed = [], [], {}
+        for name in needs:
+            m = getattr(mats, name)
+            if name == "M":
+                code, low = _mass_problems(m)
+                if not solve:
+                    code = np.where(code == 3, 0, code)
+                bad = code != 0
+            else:
+                finite = np.isfinite(m)
+                bad = ~finite.all(axis=(-2, -1))
+            if not bad.any():
+                continue
+            masks.append(bad)
+            shape, texts = bad.shape, []
+            for index in np.argwhere(bad)[:3]:
+                index = tuple(index)
+                at = self._point(values, self._depends[name], shape, index, offset)
+                if name == "M" and code[index] == 2:
+                    cls = InertiaError
+                    text = (f"mass matrix M is not positive semi-definite (smallest eigenvalue "
+                            f"{float(low[index]):.6g}) at {at}: a negative mass or moment of "
+                            "inertia")
+                elif name == "M" and code[index] == 3:
+                    cls, text = SingularMassError, f"mass matrix M is singular at {at}"
+                else:
+                    cls = NonFiniteError
+                    i, j = np.argwhere(~np.isfinite(m[index]))[0]
+                    text = f"matrix {name} is not finite (entry [{i}, {j}]) at {at}"
+                texts.append((cls, text))
+            problems.append((texts, int(bad.sum()) * int(np.prod(batch) // max(bad.size, 1))))
+            if name == "M":
+                fixed[name] = np.where(bad[..., None, None], np.eye(m.shape[-1]), m)
+            else:
+                fixed[name] = np.where(finite, m, 0.0)
+        if not problems:
+            return mats, None, []
+        if not batch:
+            cls, text = problems[0][0][0]
+            raise self._error(cls, text)
+        mask = np.zeros(batch, bool)
+        for bad in masks:
+            mask |= np.broadcast_to(bad, batch)
+        return mats._replace(**fixed), mask, problems
+
+    def _warn(self, problems, nbad, total):
+        """One :class:`BadPointsWarning` naming (some of) the bad points."""
+        if not nbad:
+            return
+        import warnings
+
+        texts = [t for p in problems for _, t in p[0]]
+        more = " ..." if len(texts) > 3 or sum(p[1] for p in problems) > len(texts) else ""
+        warnings.warn(
+            f"model {self.name!r}: {nbad} of {total} points could not be evaluated, their "
+            f"results are NaN: {'; '.join(texts[:3])}{more}",
+            BadPointsWarning,
+            stacklevel=3,
+        )
+
+    def _finish(self, results, batch, mask, problems):
+        """Results broadcast to the batch, NaN at the bad points (with the warning)."""
+        out = []
+        for r in results:
+            r = np.array(np.broadcast_to(r, batch + r.shape[len(r.shape) - 2:]))
+            if mask is not None:
+                r[mask] = np.nan
+            out.append(r)
+        if mask is not None:
+            self._warn(problems, int(mask.sum()), int(mask.size))
+        return out
+
+    def _solve_mass(self, mats, values, rhs):
+        """``M^-1 X`` for each ``X`` in ``rhs`` by one batched numeric solve."""
+        M = mats.M
+        nv = M.shape[-1]
+        widths = [r.shape[-1] for r in rhs]
+        batch = np.broadcast_shapes(M.shape[:-2], *(r.shape[:-2] for r in rhs))
+        if nv == 0:
+            return [np.zeros(batch + (0, w)) for w in widths]
+        B = np.concatenate([_fit(r, batch) for r in rhs], axis=-1)
+        k = B.shape[-1]
+        try:
+            with np.errstate(all="ignore"):
+                if M.ndim == 2 and B.ndim > 2:
+                    # One factorization of the constant M for the whole stack.
+                    flat = np.moveaxis(B, -2, 0).reshape(nv, -1)
+                    X = np.moveaxis(np.linalg.solve(M, flat).reshape((nv,) + batch + (k,)), 0, -2)
+                else:
+                    X = np.linalg.solve(_fit(M, batch), B)
+            singular = not np.isfinite(X).all()
+        except np.linalg.LinAlgError:
+            singular = True
+        if singular:
+            raise self._error(SingularMassError, self._singular_message(M, values))
+        out, start = [], 0
+        for w in widths:
+            out.append(X[..., start : start + w])
+            start += w
+        return out
+
+    def _singular_message(self, M, values):
+        with np.errstate(all="ignore"):
+            smallest = np.linalg.svd(M, compute_uv=False)
+        bad = ~(smallest[..., -1] > smallest[..., 0] * M.shape[-1] * np.finfo(float).eps)
+        index = tuple(np.argwhere(bad)[0]) if bad.any() else tuple(0 for _ in M.shape[:-2])
+        return "mass matrix M is singular at " + self._point(
+            values, self._depends["M"], M.shape[:-2], index
+        )
