@@ -39,10 +39,14 @@ Speed 'V': every matrix is a Laurent polynomial in it (powers 0, 1).  When 'V' i
 array and every other parameter a scalar, the stack is built as sum_k C_k * V**k from
 coefficient matrices evaluated once (``evaluation_path()`` tells which path is used).
 
-Functions: ``matrices(**params)``, ``state_space(**params)``, ``ss(**params)``,
-``eigenvalues(chunk=None, **params)`` (sorted by descending |s|, then descending Im s),
-``evaluation_path(**params)``.  Only NumPy is imported at top level;
-python-control is imported inside ``ss()``.
+Functions (parameters are keywords only): ``matrices(**params)``,
+``state_space(**params)``, ``ss(**params)`` (needs python-control),
+``eigenvalues(**params)`` (sorted by descending |s|, then descending Im s; the
+keyword ``chunk`` bounds the points evaluated at once unless a parameter has that
+name), ``evaluation_path(**params)``.  Only NumPy is imported at top level;
+python-control is imported inside ``ss()``.  A result is checked for what it needs
+only; at a single point a failed check raises, in a batch the bad points are NaN
+and a BadPointsWarning names them.
 """
 
 from __future__ import annotations
@@ -70,6 +74,7 @@ SPEED = 'V'
 _DEPENDS = (('M', ('m',)), ('C', ('V', 'span', 'chord', 'alpha0', 'rho')), ('K', ('k',)), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
 _ZERO = ('G', 'R', 'Cv', 'Ca', 'D')
 _SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
+_UNUSED = ()
 
 
 class ModelError(ValueError):
@@ -96,11 +101,28 @@ class ParameterError(ModelError, TypeError):
 
 
 class NonFiniteError(ModelError, ArithmeticError):
-    """A numeric evaluation gave NaN or infinity."""
+    """NaN or infinity: in an input value, or from a numeric evaluation."""
 
 
 class SingularMassError(ModelError):
     """The reduced mass matrix is singular."""
+
+
+class InertiaError(ModelError):
+    """Negative mass, or an inertia matrix that is not positive (semi-)definite."""
+
+
+class ModelWarning(UserWarning):
+    """A legal but suspicious model (the message names the item and what to check)."""
+
+
+class BadPointsWarning(ModelWarning, RuntimeWarning):
+    """Some points of a batched numeric evaluation could not be evaluated.
+
+    Their results are NaN; the message names the points (parameter values and
+    batch indices) and why: a non-finite matrix, or a mass matrix that is
+    singular or not positive definite there.  The other points are unaffected.
+    """
 
 
 class Matrices(NamedTuple):
@@ -166,109 +188,95 @@ def _sort_eigenvalues(w):
     return np.take_along_axis(w, order, axis=-1)
 
 
-class NumericModel:
-    """Fast numeric evaluation of one linear model.
+def _real_values(given):
+    """``given`` as a float array, or a text saying why it is not a real number/array."""
+    try:
+        value = np.asarray(given)
+    except (TypeError, ValueError):
+        return None, "a real number or array"
+    if np.iscomplexobj(value):
+        return None, ("real: complex values are not supported (their imaginary part would "
+                      "be dropped)")
+    if value.dtype.kind == "O":
+        if any(x is None or isinstance(x, str | bytes | bool) for x in value.ravel()):
+            return None, "a real number or array"
+        try:
+            value = value.astype(float)
+        except (TypeError, ValueError):
+            return None, "a real number or array"
+    elif value.dtype.kind not in "iuf":
+        return None, "a real number or array"
+    return value.astype(float, copy=False), ""
 
-    The model is ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
-    ``y = Cq q + Cv v + Ca v' + D u``.  Every method takes the parameters as
-    keyword arguments (SI units); each value may be a scalar or an array, and
-    arrays broadcast together: results are stacked with shape
-    ``(..., rows, columns)``, ``...`` being the broadcast shape.  Parameters not
-    given take their defaults.
 
-    Parameters
-    ----------
-    name : str
-        Model name.
-    parameters : sequence of tuple
-        ``(name, default, unit, description)`` per parameter, in kernel argument
-        order; ``default`` is None when a value must always be passed.
-    states, inputs, outputs : sequence of str
-        Signal names.
-    shapes : sequence of (str, (int, int))
-        Shape of each matrix, by name.
-    depends : sequence of (str, tuple of str)
-        Names of the parameters each matrix depends on.
-    zero : sequence of str
-        Names of the matrices that are identically zero.
-    kernel : callable
-        ``kernel(*values) -> 11 arrays`` (the order of :class:`Matrices`).
-    speed : str or None
-        Name of the speed parameter with a Laurent-polynomial kernel.
-    speed_powers : sequence of (str, tuple of int), optional
-        Powers of the speed present in each matrix.
-    speed_kernel : callable, optional
-        ``speed_kernel(*other_values)`` -> per matrix, the coefficient arrays of
-        its ``speed_powers`` (all parameters but the speed, scalars).
-    """
+def _mass_problems(M):
+    """Per point of the mass matrices ``M (..., n, n)``: 0 fine, 1 not finite, 2 not positive
+    semi-definite, 3 singular; and the smallest eigenvalue of the symmetric part."""
+    n = M.shape[-1]
+    finite = np.isfinite(M).all(axis=(-2, -1))
+    code = np.where(finite, 0, 1)
+    if n == 0:
+        return code, np.zeros(code.shape)
+    safe = np.where(finite[..., None, None], M, np.eye(n))
+    sym = (safe + np.swapaxes(safe, -1, -2)) / 2
+    scale = np.abs(safe).max(axis=(-2, -1))
+    symmetric = np.abs(safe - sym).max(axis=(-2, -1)) <= 1e-9 * scale
+    with np.errstate(all="ignore"):
+        if symmetric.all():
+            ev = np.linalg.eigvalsh(sym)
+            low, high = ev[..., 0], np.abs(ev).max(axis=-1)
+            negative = low < -1e-10 * high
+            singular = ~negative & (low <= high * n * np.finfo(float).eps)
+        else:  # not a mass matrix of symeom's; only regularity can be tested
+            sv = np.linalg.svd(safe, compute_uv=False)
+            low, negative = sv[..., -1], np.zeros(code.shape, bool)
+            singular = ~(sv[..., -1] > sv[..., 0] * n * np.finfo(float).eps)
+    code = np.where(finite & negative, 2, code)
+    code = np.where(finite & singular, 3, code)
+    return code, low
 
-    #: Points per chunk of :meth:`eigenvalues`, in units of ``nx**2`` matrix entries.
-    chunk_entries = 2**20
 
-    def __init__(
-        self,
-        name,
-        parameters,
-        states,
-        inputs,
-        outputs,
-        shapes,
-        depends,
-        zero,
-        kernel,
-        speed=None,
-        speed_powers=None,
-        speed_kernel=None,
-    ):
-        self.name = name
-        self.parameter_table = tuple(tuple(p) for p in parameters)
-        self.parameter_names = tuple(p[0] for p in self.parameter_table)
-        self._index = {n: i for i, n in enumerate(self.parameter_names)}
-        self.states = list(states)
-        self.inputs = list(inputs)
-        self.outputs = list(outputs)
-        self.shapes = dict(shapes)
-        self._depends = dict(depends)
-        self._zero = frozenset(zero)
-        self._kernel = kernel
-        self.speed = speed if speed_kernel is not None else None
-        self._speed_powers = dict(speed_powers) if speed_kernel is not None else None
-        self._speed_kernel = speed_kernel
+class _NumericCore:
+    """Evaluation and checks behind :class:`NumericModel` (parameters, kernels, bad points)."""
 
-    # ------------------------------------------------------------------ parameters
     def _error(self, cls, problem):
         """An exception ``cls`` whose message starts with the model name."""
         return cls(None, f"model {self.name!r}: {problem}")
 
-    def defaults(self):
-        """Default value of every parameter (None: no default), by name."""
-        return {p[0]: p[1] for p in self.parameter_table}
+    def _keywords_only(self, args, method):
+        if args:
+            raise self._error(
+                ParameterError,
+                f"{method}() takes the parameters as keywords only, e.g. "
+                f"{method}({(self.parameter_names or ('name',))[0]}=...); got {len(args)} "
+                "positional argument(s)",
+            )
 
     def _values(self, params):
         """Resolve keyword values to float arrays, in kernel order; also the batch shape."""
-        unknown = [k for k in params if k not in self._index]
+        unknown = [k for k in params if k not in self._index and k not in self.unused_names]
         if unknown:
             raise self._error(
                 ParameterError,
                 f"unknown parameter(s) {', '.join(repr(k) for k in unknown)}; "
-                f"known: {', '.join(self.parameter_names)}",
+                f"known: {', '.join(self.parameter_names + self.unused_names)}",
             )
-        values, missing = [], []
-        for pname, default, unit, _ in self.parameter_table:
+        values, extra, missing = [], [], []
+        table = list(self.parameter_table) + [(n, None, "", "") for n in self.unused_names]
+        for k, (pname, default, unit, _) in enumerate(table):
             given = params.get(pname, default)
             if given is None:
-                missing.append(pname)
+                if k < len(self.parameter_table):
+                    missing.append(pname)
                 continue
-            try:
-                value = np.asarray(given, dtype=float)
-            except (TypeError, ValueError) as exc:
-                raise self._error(
-                    ParameterError,
-                    f"parameter {pname!r} [{unit}] must be a real number or array, got {given!r}",
-                ) from exc
+            value, need = _real_values(given)
+            if value is None:
+                label = f"{pname!r} [{unit}]" if unit else repr(pname)
+                raise self._error(ParameterError, f"parameter {label} must be {need}, "
+                                                  f"got {given!r}")
             if not np.isfinite(value).all():
                 raise self._error(NonFiniteError, f"parameter {pname!r} is not finite: {given!r}")
-            values.append(value)
+            (values if k < len(self.parameter_table) else extra).append(value)
         if missing:
             raise self._error(
                 ParameterError,
@@ -276,47 +284,39 @@ class NumericModel:
                 "which have no default: pass them as keywords",
             )
         try:
-            batch = np.broadcast_shapes(*(v.shape for v in values))
+            batch = np.broadcast_shapes(*(v.shape for v in values + extra))
         except ValueError:
-            named = zip(self.parameter_names, values, strict=True)
-            shapes = ", ".join(f"{n} {v.shape}" for n, v in named if v.ndim)
+            names = [n for n in self.parameter_names] + [n for n in self.unused_names
+                                                         if n in params]
+            shapes = ", ".join(f"{n} {v.shape}" for n, v in zip(names, values + extra,
+                                                                strict=True) if v.ndim)
             raise self._error(
                 ParameterError, f"parameter arrays do not broadcast together: {shapes}"
             ) from None
         return values, batch
 
-    def _point(self, values, names, shape, index):
+    def _point(self, values, names, shape, index, offset=0):
         """``name=value`` text of the parameters ``names`` at ``index`` of ``shape``."""
         parts = []
         for n in names:
             v = np.broadcast_to(values[self._index[n]], shape)[index]
             parts.append(f"{n}={float(v)!r}")
-        where = f" (batch index {tuple(int(i) for i in index)})" if shape else ""
+        index = tuple(int(i) for i in index)
+        if index and shape[0] > 1:
+            index = (index[0] + offset,) + index[1:]
+        where = f" (batch index {index})" if shape else ""
         return (", ".join(parts) if parts else "the constant values") + where
 
-    # ------------------------------------------------------------------ evaluation
     def _use_speed_path(self, values):
         if self._speed_kernel is None:
             return False
         i = self._index[self.speed]
         return values[i].ndim > 0 and all(v.ndim == 0 for j, v in enumerate(values) if j != i)
 
-    def evaluation_path(self, **params):
-        """Which evaluation :meth:`matrices` uses for these values.
-
-        Returns
-        -------
-        {"speed-polynomial", "general"}
-            ``"speed-polynomial"`` when the model has a speed kernel, the speed
-            is an array and every other parameter is a scalar: the stack is then
-            ``sum_k C_k u**k`` of coefficient matrices evaluated once.
-        """
-        values, _ = self._values(params)
-        return "speed-polynomial" if self._use_speed_path(values) else "general"
-
     def _speed_matrices(self, values):
         i = self._index[self.speed]
         speed = values[i][..., None, None]
+        has_zero = not np.all(speed)
         coefficients = self._speed_kernel(*(v for j, v in enumerate(values) if j != i))
         powers = {}
         out = []
@@ -329,47 +329,113 @@ class NumericModel:
                     if p not in powers:
                         powers[p] = speed**p
                     term = c * powers[p]
+                    if p < 0 and has_zero:  # 0 * inf: the entries without u**p stay finite
+                        term = np.where(c != 0, term, 0.0)
                 total = term if total is None else total + term
             out.append(np.zeros(self.shapes[name]) if total is None else total)
         return out
 
     def _evaluate(self, values):
-        """All matrices, each at the batch shape of the parameters it depends on."""
+        """All matrices, each at the batch shape of the parameters it depends on (unchecked)."""
         with np.errstate(all="ignore"):
             if self._use_speed_path(values):
-                mats = Matrices(*self._speed_matrices(values))
-            else:
-                mats = Matrices(*self._kernel(*values))
-        for name, m in zip(Matrices._fields, mats, strict=True):
-            bad = ~np.isfinite(m)
-            if bad.any():
-                first = tuple(np.argwhere(bad)[0])
-                index, entry = first[:-2], first[-2:]
-                raise self._error(
-                    NonFiniteError,
-                    f"matrix {name} is not finite (entry [{entry[0]}, {entry[1]}]) at "
-                    + self._point(values, self._depends[name], m.shape[:-2], index),
-                )
-        return mats
+                return Matrices(*self._speed_matrices(values))
+            return Matrices(*self._kernel(*values))
 
-    def matrices(self, **params):
-        """All matrices of the model at the given parameter values.
+    def _select(self, mats):
+        """The matrices of this (sub)system: the chosen output rows and input columns."""
+        rows, cols = self._rows, self._cols
+        if rows is None and cols is None:
+            return mats
+        d = mats._asdict()
+        if cols is not None:
+            for n in ("F", "G", "D"):
+                d[n] = d[n][..., :, cols]
+        if rows is not None:
+            for n in ("Cq", "Cv", "Ca", "D"):
+                d[n] = d[n][..., rows, :]
+        return Matrices(**d)
 
-        Parameters
-        ----------
-        **params : float or array_like
-            Parameter values by name (SI units); missing ones take their defaults.
+    def _checked(self, values, batch, needs, offset=0, solve=True):
+        """Evaluate and check the matrices ``needs`` (M also regular when ``solve``).
 
-        Returns
-        -------
-        Matrices
-            ``M, C, K, F, G, R, S, Cq, Cv, Ca, D``, each of shape
-            ``(..., rows, columns)`` with ``...`` the broadcast parameter shape
-            (constant and zero matrices included).
+        Returns the matrices with every bad point made harmless (non-finite entries
+        zero, M the identity), the mask of bad points at ``batch`` (None if none) and the
+        problems found, ``(error class, [descriptions of up to 3 points], count)``.  At a
+        single point (``batch == ()``) the first problem is raised instead.
         """
-        values, batch = self._values(params)
-        mats = self._evaluate(values)
-        return Matrices(*(np.array(np.broadcast_to(m, batch + m.shape[-2:])) for m in mats))
+        mats = self._select(self._evaluate(values))
+        problems, masks, fixed = [], [], {}
+        for name in needs:
+            m = getattr(mats, name)
+            if name == "M":
+                code, low = _mass_problems(m)
+                if not solve:
+                    code = np.where(code == 3, 0, code)
+                bad = code != 0
+            else:
+                finite = np.isfinite(m)
+                bad = ~finite.all(axis=(-2, -1))
+            if not bad.any():
+                continue
+            masks.append(bad)
+            shape, texts = bad.shape, []
+            for index in np.argwhere(bad)[:3]:
+                index = tuple(index)
+                at = self._point(values, self._depends[name], shape, index, offset)
+                if name == "M" and code[index] == 2:
+                    cls = InertiaError
+                    text = (f"mass matrix M is not positive semi-definite (smallest eigenvalue "
+                            f"{float(low[index]):.6g}) at {at}: a negative mass or moment of "
+                            "inertia")
+                elif name == "M" and code[index] == 3:
+                    cls, text = SingularMassError, f"mass matrix M is singular at {at}"
+                else:
+                    cls = NonFiniteError
+                    i, j = np.argwhere(~np.isfinite(m[index]))[0]
+                    text = f"matrix {name} is not finite (entry [{i}, {j}]) at {at}"
+                texts.append((cls, text))
+            problems.append((texts, int(bad.sum()) * int(np.prod(batch) // max(bad.size, 1))))
+            if name == "M":
+                fixed[name] = np.where(bad[..., None, None], np.eye(m.shape[-1]), m)
+            else:
+                fixed[name] = np.where(finite, m, 0.0)
+        if not problems:
+            return mats, None, []
+        if not batch:
+            cls, text = problems[0][0][0]
+            raise self._error(cls, text)
+        mask = np.zeros(batch, bool)
+        for bad in masks:
+            mask |= np.broadcast_to(bad, batch)
+        return mats._replace(**fixed), mask, problems
+
+    def _warn(self, problems, nbad, total):
+        """One :class:`BadPointsWarning` naming (some of) the bad points."""
+        if not nbad:
+            return
+        import warnings
+
+        texts = [t for p in problems for _, t in p[0]]
+        more = " ..." if len(texts) > 3 or sum(p[1] for p in problems) > len(texts) else ""
+        warnings.warn(
+            f"model {self.name!r}: {nbad} of {total} points could not be evaluated, their "
+            f"results are NaN: {'; '.join(texts[:3])}{more}",
+            BadPointsWarning,
+            stacklevel=3,
+        )
+
+    def _finish(self, results, batch, mask, problems):
+        """Results broadcast to the batch, NaN at the bad points (with the warning)."""
+        out = []
+        for r in results:
+            r = np.array(np.broadcast_to(r, batch + r.shape[len(r.shape) - 2:]))
+            if mask is not None:
+                r[mask] = np.nan
+            out.append(r)
+        if mask is not None:
+            self._warn(problems, int(mask.sum()), int(mask.size))
+        return out
 
     def _solve_mass(self, mats, values, rhs):
         """``M^-1 X`` for each ``X`` in ``rhs`` by one batched numeric solve."""
@@ -409,6 +475,128 @@ class NumericModel:
             values, self._depends["M"], M.shape[:-2], index
         )
 
+
+class NumericModel(_NumericCore):
+    """Fast numeric evaluation of one linear model.
+
+    The model is ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    ``y = Cq q + Cv v + Ca v' + D u``.  Every method takes the parameters as
+    keyword arguments only (SI units); each value may be a real scalar or array,
+    and arrays broadcast together: results are stacked with shape
+    ``(..., rows, columns)``, ``...`` being the broadcast shape.  Parameters not
+    given take their defaults.  Names in ``unused`` (symbols of the model that
+    dropped out of the equations, e.g. a gravity that only sets preloads) are
+    accepted and change nothing, so one dictionary of values serves several
+    variants of a model; any other unknown name raises.
+
+    A result is checked for what it needs only (see the module docstring): at a
+    single point a failed check raises, in a batch the bad points are NaN and a
+    :class:`~symeom.errors.BadPointsWarning` names them.
+
+    Parameters
+    ----------
+    name : str
+        Model name.
+    parameters : sequence of tuple
+        ``(name, default, unit, description)`` per parameter, in kernel argument
+        order; ``default`` is None when a value must always be passed.
+    states, inputs, outputs : sequence of str
+        Signal names.
+    shapes : sequence of (str, (int, int))
+        Shape of each matrix, by name.
+    depends : sequence of (str, tuple of str)
+        Names of the parameters each matrix depends on.
+    zero : sequence of str
+        Names of the matrices that are identically zero.
+    kernel : callable
+        ``kernel(*values) -> 11 arrays`` (the order of :class:`Matrices`).
+    speed : str or None
+        Name of the speed parameter with a Laurent-polynomial kernel.
+    speed_powers : sequence of (str, tuple of int), optional
+        Powers of the speed present in each matrix.
+    speed_kernel : callable, optional
+        ``speed_kernel(*other_values)`` -> per matrix, the coefficient arrays of
+        its ``speed_powers`` (all parameters but the speed, scalars).
+    unused : sequence of str, optional
+        Names accepted as keywords without effect (they are in no matrix).
+    """
+
+    #: Points per chunk of :meth:`eigenvalues`, in units of ``nx**2`` matrix entries.
+    chunk_entries = 2**20
+
+    def __init__(
+        self,
+        name,
+        parameters,
+        states,
+        inputs,
+        outputs,
+        shapes,
+        depends,
+        zero,
+        kernel,
+        speed=None,
+        speed_powers=None,
+        speed_kernel=None,
+        unused=(),
+    ):
+        self.name = name
+        self.parameter_table = tuple(tuple(p) for p in parameters)
+        self.parameter_names = tuple(p[0] for p in self.parameter_table)
+        self._index = {n: i for i, n in enumerate(self.parameter_names)}
+        self.unused_names = tuple(n for n in unused if n not in self._index)
+        self.states = list(states)
+        self.inputs = list(inputs)
+        self.outputs = list(outputs)
+        self.shapes = dict(shapes)
+        self._depends = dict(depends)
+        self._zero = frozenset(zero)
+        self._kernel = kernel
+        self.speed = speed if speed_kernel is not None else None
+        self._speed_powers = dict(speed_powers) if speed_kernel is not None else None
+        self._speed_kernel = speed_kernel
+        self._rows = None  # output rows of a subsystem (None: all)
+        self._cols = None  # input columns of a subsystem (None: all)
+
+    def defaults(self):
+        """Default value of every parameter (None: no default), by name."""
+        return {p[0]: p[1] for p in self.parameter_table}
+
+    def evaluation_path(self, *args, **params):
+        """Which evaluation :meth:`matrices` uses for these values.
+
+        Returns
+        -------
+        {"speed-polynomial", "general"}
+            ``"speed-polynomial"`` when the model has a speed kernel, the speed
+            is an array and every other parameter is a scalar: the stack is then
+            ``sum_k C_k u**k`` of coefficient matrices evaluated once.
+        """
+        self._keywords_only(args, "evaluation_path")
+        values, _ = self._values(params)
+        return "speed-polynomial" if self._use_speed_path(values) else "general"
+
+    def matrices(self, *args, **params):
+        """All matrices of the model at the given parameter values.
+
+        Parameters
+        ----------
+        **params : float or array_like
+            Parameter values by name (SI units); missing ones take their defaults.
+
+        Returns
+        -------
+        Matrices
+            ``M, C, K, F, G, R, S, Cq, Cv, Ca, D``, each of shape
+            ``(..., rows, columns)`` with ``...`` the broadcast parameter shape
+            (constant and zero matrices included).  In a batch, points where a
+            matrix is not finite or ``M`` is not positive semi-definite are NaN.
+        """
+        self._keywords_only(args, "matrices")
+        values, batch = self._values(params)
+        mats, mask, problems = self._checked(values, batch, Matrices._fields, solve=False)
+        return Matrices(*self._finish(mats, batch, mask, problems))
+
     def _state_space(self, mats, values, full=True):
         """A (and B, C, D when ``full``) at the batch shape of their dependencies."""
         has_g = "G" not in self._zero
@@ -438,7 +626,7 @@ class NumericModel:
             B = _block([[np.zeros((nq, nu))], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
-    def state_space(self, **params):
+    def state_space(self, *args, **params):
         """Explicit state space ``x' = A x + B u``, ``y = C x + D u``.
 
         States are ``x = [q, v - M^-1 G u]``; ``M`` is solved numerically.
@@ -452,13 +640,41 @@ class NumericModel:
         -------
         StateSpaceMatrices
             ``A (..., nx, nx)``, ``B (..., nx, nu)``, ``C (..., ny, nx)``,
-            ``D (..., ny, nu)``.
+            ``D (..., ny, nu)``.  Every matrix is needed, so a non-finite output
+            matrix fails too; use :meth:`subsystem` for a part of the outputs.
         """
+        self._keywords_only(args, "state_space")
         values, batch = self._values(params)
-        ss = self._state_space(self._evaluate(values), values)
-        return StateSpaceMatrices(*(np.array(np.broadcast_to(m, batch + m.shape[-2:])) for m in ss))
+        mats, mask, problems = self._checked(values, batch, Matrices._fields)
+        ss = self._state_space(mats, values)
+        return StateSpaceMatrices(*self._finish(ss, batch, mask, problems))
 
-    def ss(self, **params):
+    def subsystem(self, inputs=None, outputs=None):
+        """The same model with only some inputs and outputs (indices, in the given order).
+
+        Its results need only the chosen rows and columns of ``F, G, Cq, Cv, Ca, D``: an
+        output that is not finite at some parameter values does not prevent the others
+        from being evaluated there.
+
+        Returns
+        -------
+        NumericModel
+        """
+        new = object.__new__(type(self))
+        new.__dict__.update(self.__dict__)
+        if inputs is not None:
+            cols = [int(i) for i in inputs]
+            base = self._cols if self._cols is not None else list(range(len(self.inputs)))
+            new._cols = [base[i] for i in cols]
+            new.inputs = [self.inputs[i] for i in cols]
+        if outputs is not None:
+            rows = [int(i) for i in outputs]
+            base = self._rows if self._rows is not None else list(range(len(self.outputs)))
+            new._rows = [base[i] for i in rows]
+            new.outputs = [self.outputs[i] for i in rows]
+        return new
+
+    def ss(self, *args, **params):
         """A python-control ``StateSpace`` with state, input and output names.
 
         Parameters
@@ -470,6 +686,7 @@ class NumericModel:
         -------
         control.StateSpace
         """
+        self._keywords_only(args, "ss")
         values, batch = self._values(params)
         if batch:
             arrays = [n for n, v in zip(self.parameter_names, values, strict=True) if v.ndim]
@@ -480,7 +697,7 @@ class NumericModel:
             )
         import control
 
-        A, B, C, D = self._state_space(self._evaluate(values), values)
+        A, B, C, D = self._state_space(self._checked(values, batch, Matrices._fields)[0], values)
         return control.ss(
             A,
             B,
@@ -492,39 +709,74 @@ class NumericModel:
             name=self.name,
         )
 
-    def eigenvalues(self, chunk=None, **params):
+    def _eigenvalues_part(self, values, batch, offset):
+        mats, mask, problems = self._checked(values, batch, ("M", "C", "K", "R", "S"), offset)
+        A = self._state_space(mats, values, full=False)
+        with np.errstate(all="ignore"):
+            finite = np.isfinite(A).all(axis=(-2, -1))
+        if not finite.all():  # overflow in M^-1 K, say
+            if not batch:
+                raise self._error(NonFiniteError, "state matrix A is not finite at "
+                                  + self._point(values, self.parameter_names, (), ()))
+            grown = np.broadcast_to(~finite, batch)
+            mask = grown if mask is None else mask | grown
+            problems = problems + [([(NonFiniteError, "state matrix A is not finite")],
+                                    int(grown.sum()))]
+            A = np.where(finite[..., None, None], A, 0.0)
+        w = _sort_eigenvalues(np.linalg.eigvals(A))
+        if mask is not None:
+            w = np.array(np.broadcast_to(w, batch + w.shape[-1:]))
+            w[mask] = np.nan
+        return w, mask, problems
+
+    def eigenvalues(self, *args, **params):
         """Eigenvalues of ``A`` [1/s] over the broadcast parameter shape.
 
         Sorted by descending modulus ``|s|``, then by descending imaginary part,
         so complex-conjugate pairs are adjacent (positive imaginary part first).
+        Only ``M, C, K, R, S`` are needed (not the output matrices).
 
         Parameters
         ----------
         chunk : int, optional
             Points evaluated at once along the first batch axis, which bounds
-            the memory of long sweeps.  Default: about ``2**20 / nx**2``.
+            the memory of long sweeps.  Default: about ``2**20 / nx**2``.  When the
+            model has a parameter named ``chunk``, the keyword is that parameter
+            (runtime options never shadow parameters); set :attr:`chunk_entries`
+            instead.
         **params : float or array_like
             Parameter values by name (SI units).
 
         Returns
         -------
         numpy.ndarray of complex, shape (..., nx)
+            NaN at bad points of a batch (with a :class:`BadPointsWarning`).
         """
+        self._keywords_only(args, "eigenvalues")
+        chunk = params.pop("chunk", None) if "chunk" not in self._index else None
+        if chunk is not None and (isinstance(chunk, bool) or not isinstance(chunk, int | np.integer)
+                                  or chunk < 1):
+            raise self._error(ParameterError, f"chunk must be a positive integer, got {chunk!r}")
         values, batch = self._values(params)
         nx = len(self.states)
         if not batch:
-            A = self._state_space(self._evaluate(values), values, full=False)
-            return _sort_eigenvalues(np.linalg.eigvals(A))
+            return self._eigenvalues_part(values, batch, 0)[0]
         out = np.empty(batch + (nx,), dtype=complex)
         per_row = int(np.prod(batch[1:], dtype=np.int64))
         if chunk is None:
             chunk = max(1, self.chunk_entries // max(nx * nx, 1))
         rows = max(1, int(chunk) // max(per_row, 1))
+        nbad, problems = 0, []
         for start in range(0, batch[0], rows):
             stop = min(start + rows, batch[0])
             part = [v[start:stop] if v.ndim == len(batch) and v.shape[0] > 1 else v for v in values]
-            A = self._state_space(self._evaluate(part), part, full=False)
-            out[start:stop] = _sort_eigenvalues(np.linalg.eigvals(A))
+            shape = (stop - start,) + batch[1:]
+            w, mask, found = self._eigenvalues_part(part, shape, start)
+            out[start:stop] = w
+            if mask is not None:
+                nbad += int(mask.sum())
+                problems += found
+        self._warn(problems, nbad, int(np.prod(batch)))
         return out
 
 
@@ -577,30 +829,30 @@ def _speed_kernel(m, k, span, chord, alpha0, rho, g):
 
 _MODEL = NumericModel(
     NAME, PARAMETERS, STATES, INPUTS, OUTPUTS, SHAPES, _DEPENDS, _ZERO, _kernel,
-    SPEED, _SPEED_POWERS, _speed_kernel,
+    SPEED, _SPEED_POWERS, _speed_kernel, _UNUSED,
 )
 
 
-def matrices(**params):
+def matrices(*args, **params):
     """All matrices ``M, C, K, F, G, R, S, Cq, Cv, Ca, D`` (shapes in the module docstring)."""
-    return _MODEL.matrices(**params)
+    return _MODEL.matrices(*args, **params)
 
 
-def state_space(**params):
+def state_space(*args, **params):
     """``A, B, C, D`` of ``x' = A x + B u``, ``y = C x + D u`` with ``x = [q, v - M^-1 G u]``."""
-    return _MODEL.state_space(**params)
+    return _MODEL.state_space(*args, **params)
 
 
-def ss(**params):
+def ss(*args, **params):
     """A python-control ``StateSpace`` with named states, inputs and outputs (scalars only)."""
-    return _MODEL.ss(**params)
+    return _MODEL.ss(*args, **params)
 
 
-def eigenvalues(chunk=None, **params):
+def eigenvalues(*args, **params):
     """Eigenvalues of ``A`` [1/s], shape ``(..., nx)``: descending |s|, then descending Im s."""
-    return _MODEL.eigenvalues(chunk, **params)
+    return _MODEL.eigenvalues(*args, **params)
 
 
-def evaluation_path(**params):
+def evaluation_path(*args, **params):
     """``"speed-polynomial"`` or ``"general"``: how ``matrices`` evaluates these values."""
-    return _MODEL.evaluation_path(**params)
+    return _MODEL.evaluation_path(*args, **params)
