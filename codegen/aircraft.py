@@ -797,6 +797,10 @@ class NumericModel(_NumericCore):
         """
         self._keywords_only(args, "eigenvalues")
         chunk = params.pop("chunk", None) if "chunk" not in self._index else None
+        return self._eigenvalues(chunk, params)
+
+    def _eigenvalues(self, chunk, params):
+        """:meth:`eigenvalues` with the runtime option apart from the parameters."""
         if chunk is not None and (isinstance(chunk, bool) or not isinstance(chunk, int | np.integer)
                                   or chunk < 1):
             raise self._error(ParameterError, f"chunk must be a positive integer, got {chunk!r}")

@@ -67,8 +67,6 @@ def test_parameters_are_keyword_only(qc_module):
         with pytest.raises((ParameterError, mod.ParameterError),
                            match=r"takes the parameters as keywords only.*1 positional"):
             f(50.0)
-    with pytest.raises(TypeError):  # sweep_eigenvalues(num, chunk) is gone too
-        sweep_eigenvalues(num, 7)
 
 
 @pytest.mark.parametrize("value", [np.array([35000 + 5000j, 35000]), [35000 + 5000j, 35000],
@@ -96,9 +94,12 @@ def test_runtime_keyword_does_not_shadow_a_parameter_named_chunk(tmp_path):
         np.testing.assert_allclose(model.eigenvalues(chunk=32.0, m=2.0), [4j, -4j], rtol=1e-12)
         got = model.eigenvalues(chunk=np.array([2.0, 8.0]), m=2.0)
         np.testing.assert_allclose(got, [[1j, -1j], [2j, -2j]], rtol=1e-12)
+    chunked = sweep_eigenvalues(eqs.compile(), 1, chunk=np.array([2.0, 8.0]), m=2.0)
+    np.testing.assert_allclose(chunked, [[1j, -1j], [2j, -2j]], rtol=1e-12)  # positional: option
     num = quarter_car().compile()  # without such a parameter, chunk is the option
     ks = np.linspace(2e4, 6e4, 9)
     np.testing.assert_array_equal(num.eigenvalues(chunk=2, ks=ks), num.eigenvalues(ks=ks))
+    np.testing.assert_array_equal(sweep_eigenvalues(num, chunk=2, ks=ks), num.eigenvalues(ks=ks))
     with pytest.raises(ParameterError, match="chunk must be a positive integer"):
         num.eigenvalues(chunk=0.5, ks=ks)
 

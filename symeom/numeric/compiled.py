@@ -160,16 +160,21 @@ def _rebuild(eqs, source: str) -> CompiledModel:
     return CompiledModel(eqs, source, namespace)
 
 
-def sweep_eigenvalues(num: NumericModel, /, **params) -> np.ndarray:
+def sweep_eigenvalues(num: NumericModel, chunk: int | None = None, /, **params) -> np.ndarray:
     """Eigenvalues over a long sweep in chunks of ``chunk`` points (bounded memory).
 
-    Same as ``num.eigenvalues(**params)``, ``chunk`` included (a keyword; a
-    model parameter of that name takes precedence); see
+    Same as ``num.eigenvalues(chunk=chunk, **params)``; see
     :meth:`NumericModel.eigenvalues`.  Chunks run along the first batch axis.
+    ``num`` and ``chunk`` are positional only, so every keyword is a parameter
+    of the model (one called ``chunk`` too).
 
     Returns
     -------
     numpy.ndarray of complex, shape (..., nx)
         Eigenvalues [1/s]: descending ``|s|``, then descending imaginary part.
     """
-    return num.eigenvalues(**params)
+    if isinstance(num, NumericModel):
+        if chunk is None and "chunk" not in num.parameter_names:
+            chunk = params.pop("chunk", None)
+        return num._eigenvalues(chunk, params)
+    return num.eigenvalues(**params) if chunk is None else num.eigenvalues(chunk=chunk, **params)
