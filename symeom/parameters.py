@@ -233,6 +233,53 @@ class ParameterSet(Mapping):
         return out
 
 
+def signal_name(name: str) -> str:
+    """A python-control friendly signal name: no spaces, dots or LaTeX.
+
+    Letters, digits and underscores are kept, spaces, hyphens and dots become
+    underscores, everything else is dropped; repeated underscores collapse and
+    leading/trailing ones go (``"front wheel"`` and ``"front-wheel"`` both give
+    ``"front_wheel"``, which is why :meth:`System.add` refuses such pairs).
+    """
+    out = []
+    for ch in name:
+        if ch.isalnum() or ch == "_":
+            out.append(ch)
+        elif ch in " -.":
+            out.append("_")
+    s = "".join(out).strip("_")
+    while "__" in s:
+        s = s.replace("__", "_")
+    return s or "signal"
+
+
+def item_symbols(items) -> set[sp.Symbol]:
+    """Every SymPy symbol held in the fields of ``items`` (of a System).
+
+    Used to tell a model's own symbols, also those that dropped out of the
+    equations (a gravity that only sets preloads, say), from unknown names.
+    """
+    out: set[sp.Symbol] = set()
+
+    def visit(v):
+        if isinstance(v, sp.Basic | sp.MatrixBase):
+            out.update(v.free_symbols)
+        elif isinstance(v, list | tuple | set | frozenset):
+            for e in v:
+                visit(e)
+        elif isinstance(v, dict):
+            for e in v.values():
+                visit(e)
+
+    for item in items:
+        fields = getattr(item, "__dataclass_fields__", None)
+        values = ([getattr(item, f) for f in fields] if fields
+                  else list(getattr(item, "__dict__", {}).values()))
+        for v in values:
+            visit(v)
+    return out
+
+
 def numeric_point(symbols, seed: int = 12345) -> dict:
     """Random values in [0.7, 1.3] for symbols: a generic point for rank and sign tests."""
     rng = random.Random(seed)

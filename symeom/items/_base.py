@@ -12,27 +12,12 @@ import numpy as np
 import sympy as sp
 
 from ..errors import FieldError, GeometryError, ModelError
-from ..parameters import numeric_point, to_sympy
+from ..parameters import item_symbols, numeric_point, signal_name, to_sympy
 
-
-def signal_name(name: str) -> str:
-    """A python-control friendly signal name: no spaces, dots or LaTeX.
-
-    Letters, digits and underscores are kept, spaces, hyphens and dots become
-    underscores, everything else is dropped; repeated underscores collapse and
-    leading/trailing ones go (``"front wheel"`` and ``"front-wheel"`` both give
-    ``"front_wheel"``, which is why :meth:`System.add` refuses such pairs).
-    """
-    out = []
-    for ch in name:
-        if ch.isalnum() or ch == "_":
-            out.append(ch)
-        elif ch in " -.":
-            out.append("_")
-    s = "".join(out).strip("_")
-    while "__" in s:
-        s = s.replace("__", "_")
-    return s or "signal"
+__all__ = [
+    "body_name", "check_count", "flag", "item_symbols", "matrix", "nonnegative", "numeric_value",
+    "pair", "scalar", "signal_name", "vector3",
+]
 
 
 def scalar(value, item: str | None = None, field: str = "value") -> sp.Expr:
@@ -148,30 +133,3 @@ def check_count(item: str, field: str, n) -> int:
     if isinstance(n, bool | np.bool_) or n not in (0, 1, 2, 3):
         raise ModelError(item, f"{field} must be 0, 1, 2 or 3, got {n!r}")
     return int(n)
-
-
-def item_symbols(items) -> set[sp.Symbol]:
-    """Every SymPy symbol held in the fields of ``items`` (of a System).
-
-    Used to tell a model's own symbols, also those that dropped out of the
-    equations (a gravity that only sets preloads, say), from unknown names.
-    """
-    out: set[sp.Symbol] = set()
-
-    def visit(v):
-        if isinstance(v, sp.Basic | sp.MatrixBase):
-            out.update(v.free_symbols)
-        elif isinstance(v, list | tuple | set | frozenset):
-            for e in v:
-                visit(e)
-        elif isinstance(v, dict):
-            for e in v.values():
-                visit(e)
-
-    for item in items:
-        fields = getattr(item, "__dataclass_fields__", None)
-        values = ([getattr(item, f) for f in fields] if fields
-                  else list(getattr(item, "__dict__", {}).values()))
-        for v in values:
-            visit(v)
-    return out

@@ -47,6 +47,9 @@ class Body:
         principal axis of symmetry.
     """
 
+    #: Names of bodies become coordinate names (System.add keeps them distinct).
+    name_kind = ("bodies", "coordinate names", "_x ...")
+
     name: str
     mass: sp.Expr
     inertia: sp.Matrix

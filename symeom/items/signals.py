@@ -33,6 +33,9 @@ class Actuator:
         Units of the input signal.
     """
 
+    #: Names of actuators become input signal names (System.add keeps them distinct).
+    name_kind = ("actuators", "input signal name", "")
+
     name: str
     bodies: tuple[str, str]
     locations: tuple[sp.Matrix, sp.Matrix]
@@ -84,6 +87,9 @@ class Sensor:
     actuator_gain : number, default -1
     units : str, default "m"
     """
+
+    #: Names of sensors become output signal names (System.add keeps them distinct).
+    name_kind = ("sensors", "output signal name", "")
 
     name: str
     bodies: tuple[str, str]

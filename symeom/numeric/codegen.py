@@ -38,7 +38,7 @@ from sympy.printing.numpy import NumPyPrinter
 
 from .. import errors as _errors
 from ..errors import ParameterError
-from ..items._base import item_symbols
+from ..parameters import item_symbols
 from ..symbolic.speed import speed_polynomial
 from ._evaluation import _mass_problems, _NumericCore, _real_values
 from .runtime import (

@@ -20,7 +20,6 @@ import sympy as sp
 
 from ..errors import ModelError
 from ..items import GROUND, Body
-from ..items._base import signal_name
 from ..items._contrib import (
     Constraint,
     Context,
@@ -32,6 +31,7 @@ from ..items._contrib import (
     StaticLoad,
 )
 from ..items._geometry import skew
+from ..parameters import signal_name
 from .system import System
 
 COORDINATE_SUFFIXES = ("x", "y", "z", "roll", "pitch", "yaw")

@@ -240,8 +240,7 @@ class Equations:
             For NaN or infinity.
         """
         from ..errors import ParameterError
-        from ..items._base import item_symbols
-        from ..parameters import to_sympy
+        from ..parameters import item_symbols, to_sympy
 
         symbols = set(self.free_symbols) | {p.symbol for p in self.parameters}
         if self.system is not None:

@@ -5,21 +5,15 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from ..errors import DuplicateNameError, ModelError
-from ..items import GROUND, Actuator, Body, Sensor
-from ..items._base import signal_name
-from ..parameters import Parameter
+from ..items import GROUND, Body
+from ..parameters import Parameter, signal_name
 
 
 def _sanitised_kind(item) -> tuple[str, str, str] | None:
-    """Items whose names are sanitised into coordinate or signal names (names of one kind
-    must stay distinct after sanitising): what they are, what the name becomes, a suffix."""
-    if isinstance(item, Body):
-        return ("bodies", "coordinate names", "_x ...")
-    if isinstance(item, Actuator):
-        return ("actuators", "input signal name", "")
-    if isinstance(item, Sensor):
-        return ("sensors", "output signal name", "")
-    return None
+    """What an item's name becomes once sanitised (``name_kind`` of bodies, actuators and
+    sensors: plural, what the name becomes, a suffix), or None."""
+    kind = getattr(type(item), "name_kind", None)
+    return tuple(kind) if kind is not None else None
 
 
 class System:
