@@ -89,7 +89,7 @@ def test_inertia_violating_the_triangle_inequality():
 
 
 def test_negative_air_density():
-    with pytest.raises(ModelError, match=r"'wing'.*negative air density rho -1"):
+    with pytest.raises(ModelError, match=r"'wing'.*negative air density rho -1.23"):
         Wing("wing", "block", (0, 0, 1), 1.0, 0.2, rho=-1.23)
     with pytest.raises(ModelError, match=r"'wing'.*negative air density"):
         Wing.flat_plate("wing", "block", (0, 0, 1), 1.0, 0.2, -0.05, rho=-1.0)

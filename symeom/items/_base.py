@@ -96,7 +96,7 @@ def nonnegative(value: sp.Expr, item: str, field: str, error=ModelError, what: s
     label = what or field
     if value.is_number:
         if value.is_negative:
-            raise error(item, f"negative {label} {value}")
+            raise error(item, f"negative {label} {float(value):.6g}")
         return
     if value.is_negative or (value.is_nonpositive and value.is_zero is False):
         raise error(item, f"negative {label} {value}: its symbols are declared so "
