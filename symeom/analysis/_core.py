@@ -10,6 +10,12 @@ Every public analysis function accepts either
 
 A plain ``(A, B, C, D)`` tuple of arrays is accepted too (states, inputs and outputs are
 then named ``x0, x1, ...``, ``u0, ...``, ``y0, ...``).
+
+A compiled model may also have ``subsystem(inputs, outputs)`` (symeom's numeric models
+do): the functions then evaluate only what they use (:func:`state_matrix` for ``A``,
+:func:`linear_system` for some outputs), so an output that is not finite at some
+parameter values does not stop the others.  Points of a batch that a model could not
+evaluate are NaN (the model warns); the functions carry them through as NaN.
 """
 
 from __future__ import annotations
