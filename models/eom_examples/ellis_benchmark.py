@@ -13,6 +13,13 @@ examples, the truck's ``speed`` constraint along x is a ``rigid_point`` (not an
 Actuator ``steer`` (gain 23250 lbf/rad) at the front axle; sensor ``sway
 sensor`` (the hitch angle).
 
+Changed on purpose: the input file gives the truck diag(100, 100, 2980) and the
+trailer diag(100, 100, 35000), moments no rigid body has (2980 > 100 + 100), which
+symeom refuses.  Roll and pitch are held by the planar ``road`` constraint and
+the hinge, so those two moments never enter the equations; the defaults here
+are Ixx = Iyy = Izz/2 (1490 and 17500 slug ft^2), the smallest that satisfy the
+triangle inequality, and the roots are eom_pkg's.
+
 The input file **ignores its argument** (``ARGUMENT = None``): it sets u = 30
 ft/s, d = 4 and e = 15 itself; these are the parameters' defaults here.  Its
 comments give the expected roots -2.2 +/- 1.2i, -11.2 +/- 3.9i for these, and
@@ -33,12 +40,12 @@ PARAMETERS = (
     Parameter("e", 15.0, "ft", "hitch to trailer mass centre"),
     Parameter("length", 20.0, "ft", "hitch to trailer axle (e + h)"),
     Parameter("m", 186.0, "slug", "truck mass"),
-    Parameter("Ixx", 100.0, "slug ft^2", "truck roll inertia"),
-    Parameter("Iyy", 100.0, "slug ft^2", "truck pitch inertia"),
+    Parameter("Ixx", 1490.0, "slug ft^2", "truck roll inertia (file: 100, see docstring)"),
+    Parameter("Iyy", 1490.0, "slug ft^2", "truck pitch inertia (file: 100, see docstring)"),
     Parameter("Izz", 2980.0, "slug ft^2", "truck yaw inertia"),
     Parameter("mt", 620.0, "slug", "trailer mass"),
-    Parameter("Itxx", 100.0, "slug ft^2", "trailer roll inertia"),
-    Parameter("Ityy", 100.0, "slug ft^2", "trailer pitch inertia"),
+    Parameter("Itxx", 17500.0, "slug ft^2", "trailer roll inertia (file: 100)"),
+    Parameter("Ityy", 17500.0, "slug ft^2", "trailer pitch inertia (file: 100)"),
     Parameter("Itzz", 35000.0, "slug ft^2", "trailer yaw inertia"),
     Parameter("cf", 23250.0, "lbf/rad", "truck front cornering stiffness"),
     Parameter("cr", 68500.0, "lbf/rad", "truck rear cornering stiffness"),

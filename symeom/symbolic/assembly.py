@@ -32,6 +32,7 @@ from ..items._contrib import (
     StaticLoad,
 )
 from ..items._geometry import skew
+from ..parameters import signal_name
 from .system import System
 
 COORDINATE_SUFFIXES = ("x", "y", "z", "roll", "pitch", "yaw")
@@ -39,20 +40,6 @@ COORDINATE_UNITS = ("m", "m", "m", "rad", "rad", "rad")
 
 #: Blocks of an item's rows per body index (ground dropped).
 BodyBlocks = dict[int, sp.Matrix]
-
-
-def signal_name(name: str) -> str:
-    """A python-control friendly signal name: no spaces, dots or LaTeX."""
-    out = []
-    for ch in name:
-        if ch.isalnum() or ch == "_":
-            out.append(ch)
-        elif ch in " -.":
-            out.append("_")
-    s = "".join(out).strip("_")
-    while "__" in s:
-        s = s.replace("__", "_")
-    return s or "signal"
 
 
 @dataclass

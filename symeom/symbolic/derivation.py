@@ -361,8 +361,10 @@ def _preference(asm: Assembly) -> list[int]:
 
 
 def _body_of(asm: Assembly, coord: str) -> str:
+    # exact match of "<body>_<suffix>": a prefix match took body "arm" for "arm_upper_yaw"
+    prefix, _, suffix = coord.rpartition("_")
     for b in asm.bodies:
-        if coord.startswith(signal_name(b.name) + "_"):
+        if signal_name(b.name) == prefix and suffix in COORDINATE_SUFFIXES:
             return b.name
     return coord
 
