@@ -65,7 +65,7 @@ def to_sympy(value):
     if isinstance(value, int):
         return sp.Integer(value)
     if isinstance(value, float):
-        return sp.Rational(repr(value))
+        return sp.Rational(repr(float(value)))  # float() also for numpy.float64
     if isinstance(value, Number):
         return sp.nsimplify(value, rational=True)
     return sp.sympify(value)
