@@ -45,3 +45,13 @@ def beam(name: str, bodies, locations, stiffness, perp=None, **kw) -> Beam:
         perp = [1 if i == k else 0 for i in range(3)]
     ei = sp.sympify(stiffness) * length
     return Beam(name, bodies, locations, stiffness=(ei, ei), perp=perp, **kw)
+
+
+def unit_axis(axis) -> tuple:
+    """eom_pkg normalizes every ``axis`` (``item_init``); symeom requires unit axes.
+
+    Returns ``axis / |axis|`` exactly (radicals for numbers, expressions for symbols).
+    """
+    a = sp.Matrix([sp.nsimplify(c) if isinstance(c, float) else sp.sympify(c) for c in axis])
+    n = sp.sqrt(sum(c**2 for c in a))
+    return tuple(sp.simplify(c / n) for c in a)
