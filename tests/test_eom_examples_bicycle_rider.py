@@ -30,12 +30,12 @@ displacement), so ``eom`` and ``consistent`` must agree exactly.
 
 from __future__ import annotations
 
-import mpmath
 import numpy as np
 import pytest
 import scipy.optimize
 import sympy as sp
 from eom_reference import assert_roots_match, reference_cases, split_roots, state_matrix
+from lagrange_reference import precise_roots
 
 import symeom
 from symeom.models.eom_examples import bicycle_rider as example
@@ -88,21 +88,10 @@ def test_default_coordinates_have_the_same_exact_roots():
     exact state matrix equal the benchmark's roots, and its zero roots are exactly two."""
     eqs = symeom.derive(example.bicycle_rider(v=6), convention="eom")
     assert eqs.coordinates == ["frame_y", "frame_roll", "frame_yaw", "fork_y"]
-    with mpmath.workdps(40):
-        n = {k: mpmath.matrix(getattr(eqs, k).evalf(40).tolist()) for k in "MCKRS"}
-        Mi = mpmath.inverse(n["M"])
-        nq, nv = eqs.S.shape
-        A = mpmath.zeros(nq + nv, nq + nv)
-        blocks = (n["R"], n["S"], -Mi * n["K"], -Mi * n["C"])
-        for (r0, c0), blk in zip(((0, 0), (0, nq), (nq, 0), (nq, nq)), blocks, strict=True):
-            for i in range(blk.rows):
-                for j in range(blk.cols):
-                    A[r0 + i, c0 + j] = blk[i, j]
-        s = np.array([complex(e) for e in mpmath.eig(A)[0]])
-    small = np.abs(s) < 1e-15
-    assert small.sum() == 2
-    want = _benchmark_roots(6.0)
-    np.testing.assert_allclose(np.sort_complex(s[~small]), np.sort_complex(want), rtol=1e-10)
+    s, n_zero = precise_roots(eqs)
+    assert n_zero == 2
+    np.testing.assert_allclose(np.sort_complex(s), np.sort_complex(_benchmark_roots(6.0)),
+                               rtol=1e-10)
     # the same system in double precision: only the capsize root is off (by ~1e-5)
     double, n_zero = split_roots(np.linalg.eigvals(state_matrix(eqs)), state_matrix(eqs))
     assert n_zero == 2 and double.size == 4

@@ -53,10 +53,10 @@ LIGHT = {"m_trailer": 1e-6, "Ixx_trailer": 1e-6, "Iyy_trailer": 1e-6, "Izz_trail
 BICYCLE = {c.x: c.nonzero_roots for c in reference_cases("bicycle_rider")}
 
 
-def equivalent(rolling: bool = False, **values) -> symeom.System:
+def equivalent(rolling: bool = False, symbolic=("v",), **values) -> symeom.System:
     """The model without the duplicate ``right tire`` (optionally with rolling trailer
     road contacts)."""
-    shipped = example.bmd_bike_trailer(symbolic=("v",), **values)
+    shipped = example.bmd_bike_trailer(symbolic=symbolic, **values)
     s = symeom.System("bmd_bike_trailer equivalent", shipped.parameters)
     for item in shipped.items:
         if item.name == "right tire":
@@ -102,10 +102,14 @@ def test_least_norm_equals_equivalent(eqs_equivalent, v):
     np.testing.assert_allclose(np.sort_complex(got), np.sort_complex(want), rtol=1e-9)
 
 
+@pytest.fixture(scope="module")
+def eqs_light():
+    return symeom.derive(equivalent(**LIGHT), convention="eom")
+
+
 @pytest.mark.parametrize("v", [2.0, 5.0])
-def test_light_trailer_is_the_bicycle_plus_a_towed_caster(v):
-    eqs = symeom.derive(equivalent(**LIGHT), convention="eom")
-    got, _ = _roots(eqs, v)
+def test_light_trailer_is_the_bicycle_plus_a_towed_caster(eqs_light, v):
+    got, _ = _roots(eqs_light, v)
     got = got[np.abs(got) > 1e-4]  # a root O(1e-6) from the tiny trailer masses
     want = np.append(BICYCLE[v], -v / 0.9)
     np.testing.assert_allclose(np.sort_complex(got), np.sort_complex(want), rtol=1e-5)
@@ -141,3 +145,21 @@ def test_conventions_agree(eqs_equivalent):
     con = symeom.derive(equivalent(), convention="consistent")
     for name, m in eqs_equivalent.matrices().items():
         assert (m - getattr(con, name)).applyfunc(sp.simplify).is_zero_matrix, name
+
+
+# The whole model has 36 parameters, the bicycle's frame and fork inertias cannot be
+# symbolic yet (see test_eom_examples_bicycle_rider.py), and the all-symbolic bicycle
+# alone is slow: the trailer's parameters with the speed and gravity are tested.
+SYMBOLIC = ("v", "g", "m_trailer", "Izz_trailer", "m_trailer_load", "m_tw", "Iyy_tw",
+            "r_trailer")
+
+
+def test_symbolic_subset_equals_numeric():
+    sym = symeom.derive(equivalent(symbolic=SYMBOLIC), convention="eom")
+    num = symeom.derive(equivalent(symbolic=()), convention="eom")
+    values = {p.symbol: sp.Rational(repr(p.default)) for p in sym.parameters}
+    assert sym.free_symbols == set(values)
+    for name, m in sym.matrices().items():
+        got = np.array(m.xreplace(values).evalf(30), dtype=float)
+        want = np.array(getattr(num, name).evalf(30), dtype=float)
+        np.testing.assert_allclose(got, want, rtol=1e-14, atol=0, err_msg=name)
