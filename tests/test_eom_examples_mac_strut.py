@@ -58,8 +58,10 @@ def test_roots_equal_reference_linearizer(convention, c):
     assert ref["M"].shape == (1, 1)
     want = state_roots(ref["M"], ref["C"], ref["K"])
     assert match(got, want) < 1e-9, (got, want)  # paired one to one
-    if c == 0:
-        assert np.allclose(got.real, 0, atol=1e-9) and abs(abs(got[0].imag) - 76.3745) < 1e-3
+    if c == 0:  # undamped: a purely imaginary pair at the wheel-rate frequency
+        assert np.allclose(got.real, 0, atol=1e-9)
+        np.testing.assert_allclose(abs(got[0].imag), np.sqrt(ref["K"][0, 0] / ref["M"][0, 0]),
+                                   rtol=1e-9)
 
 
 def test_no_preloads():

@@ -42,8 +42,7 @@ from symeom import (
     System,
     weight,
 )
-
-from ._eom import unit_axis
+from symeom.models.eom_examples._eom import unit_axis
 
 ARGUMENT = None
 

@@ -38,9 +38,8 @@ from symeom import (
     Sensor,
     System,
 )
-
-from .bicycle_rider import PARAMETERS as BICYCLE_PARAMETERS
-from .bicycle_rider import add_bicycle
+from symeom.models.eom_examples.bicycle_rider import PARAMETERS as BICYCLE_PARAMETERS
+from symeom.models.eom_examples.bicycle_rider import add_bicycle
 
 ARGUMENT = "v"
 

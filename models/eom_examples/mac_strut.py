@@ -31,8 +31,7 @@ from symeom import (
     Spring,
     System,
 )
-
-from ._eom import unit_axis
+from symeom.models.eom_examples._eom import unit_axis
 
 ARGUMENT = None
 
