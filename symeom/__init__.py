@@ -38,6 +38,7 @@ from .errors import (
     DuplicateNameError,
     GeometryError,
     InertiaError,
+    MaterialError,
     ModelError,
     ModelWarning,
     NoDynamicsError,
@@ -60,6 +61,8 @@ from .items import (
     RigidPoint,
     Sensor,
     Spring,
+    Triangle3,
+    Triangle5,
     weight,
 )
 from .items.wing import Wing, thesis_a2_derivatives
@@ -70,11 +73,13 @@ __version__ = "0.2.0"
 
 __all__ = [
     "Actuator", "Beam", "Body", "ContradictoryConstraintError", "DuplicateNameError",
-    "Equations", "FlexPoint", "GeometryError", "InertiaError", "Link", "Load", "ModelError",
+    "Equations", "FlexPoint", "GeometryError", "InertiaError", "Link", "Load", "MaterialError",
+    "ModelError",
     "ModelWarning",
     "NhPoint", "NoDynamicsError", "NonFiniteError", "Parameter", "ParameterError",
     "ParameterSet", "RedundantConstraintError", "RigidPoint", "Sensor", "SingularMassError",
-    "Spring", "StaticEquilibriumError", "System", "UnderconstrainedError", "UnknownBodyError",
+    "Spring", "StaticEquilibriumError", "System", "Triangle3",
+    "Triangle5", "UnderconstrainedError", "UnknownBodyError",
     "Wing", "analysis", "critical_speed", "dc_gain", "derive", "frequency_response",
     "hankel_singular_values", "modal_table", "mode_shapes", "random_road", "ride_rms",
     "simulate", "stability_margin", "sweep", "thesis_a2_derivatives", "transmission_zeros",

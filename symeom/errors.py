@@ -43,6 +43,10 @@ class InertiaError(ModelError):
     """Negative mass, or an inertia matrix that is not positive (semi-)definite."""
 
 
+class MaterialError(ModelError):
+    """A material property outside its physical range (e.g. a non-positive modulus)."""
+
+
 class RedundantConstraintError(ModelError):
     """Constraints that repeat each other (rank-deficient constraint Jacobian)."""
 

@@ -14,8 +14,9 @@ from .load import Load, weight
 from .points import FlexPoint, NhPoint, RigidPoint
 from .signals import Actuator, Sensor
 from .spring import Spring
+from .triangle import Triangle3, Triangle5
 
 __all__ = [
     "GROUND", "Actuator", "Beam", "Body", "FlexPoint", "Link", "Load", "NhPoint", "RigidPoint",
-    "Sensor", "Spring", "weight",
+    "Sensor", "Spring", "Triangle3", "Triangle5", "weight",
 ]
