@@ -282,7 +282,7 @@ def test_displacement_patch_test(patch):
         rec = record(item, system.bodies)
         H = rows_matrix(rec, [f"n{k}" for k in range(len(PATCH_NODES))])
         cols = [6 * k + a for k in range(len(PATCH_NODES)) for a in ((0, 1, 5)[:nd])]
-        strain = H[:, cols] @ q
+        strain = -H[:, cols] @ q  # the rows are minus the strains
         want = [G[0][0], G[1][1], G[0][1] + G[1][0]] + ([0, 0] if cls is Triangle5 else [])
         np.testing.assert_allclose(strain, want, rtol=1e-12, atol=1e-13)
 
@@ -313,6 +313,33 @@ def test_force_patch_test(patch):
     q[free] = np.linalg.solve(K[np.ix_(free, free)], f[free])
     exact = linear_field(cls, [0, 0], [[s / E, 0], [0, -NU * s / E]])
     np.testing.assert_allclose(q, exact, atol=1e-12)
+
+
+@pytest.mark.parametrize("cls", ELEMENTS)
+def test_preloads_are_stress_times_volume(cls):
+    """The force patch again, now with the loads as Load items and the supports as rigid
+    points, solved by derive's (statically indeterminate) preload step: each element's
+    static force is t |A| (sigma_x, sigma_y, tau_xy) = t |A| (s, 0, 0), tension positive
+    (and no curvature moments)."""
+    s_x, h = 0.7, 0.12
+    system = patch_system(cls)
+    corners = {0: (0, 0), 1: (0.24, 0), 2: (0.24, 0.12), 3: (0, 0.12)}
+    moments = {1: -1, 2: 1, 0: 1, 3: -1} if cls is Triangle5 else {}
+    for node, sign in ((1, 1), (2, 1), (0, -1), (3, -1)):
+        m = moments.get(node, 0) * s_x * T * h**2 / 12
+        system.add(symeom.Load(f"edge {node}", f"n{node}", (*corners[node], 0),
+                               force=(sign * s_x * h * T / 2, 0, 0), moment=(0, 0, m)))
+    system.add(RigidPoint("hold 0", ("n0", "ground"), (0, 0, 0), forces=2,
+                          moments=1 if cls is Triangle5 else 0, axis=(0, 0, 1)))
+    system.add(RigidPoint("hold 3", ("n3", "ground"), (0, 0.12, 0), forces=1, moments=0,
+                          axis=(1, 0, 0)))
+    eqs = symeom.derive(system)
+    for item in system.of_type(cls):
+        want = [T * float(item.area) * s_x, 0, 0] + ([0, 0] if cls is Triangle5 else [])
+        np.testing.assert_allclose(numeric(eqs.preloads[item.name]).ravel(), want,
+                                   atol=1e-12)
+    for name in ("hold 0", "hold 3"):  # the supports carry nothing: the loads balance
+        assert np.abs(numeric(eqs.preloads[name])).max() < 1e-12
 
 
 # ------------------------------------------------------------------ cantilever

@@ -37,9 +37,17 @@ stiffness ``H^T S H``.  eom_pkg scales its rows by ``sqrt(A t)`` and keeps
 ``S = C``; here the rows are the unscaled strains and the volume ``t |A|``
 goes into ``S``, which gives the same ``H^T S H`` but keeps every matrix
 rational (a ``sqrt`` per element would put a different surd into every entry
-of a mesh).  The static force of the rows (``Equations.preloads``) is
-therefore the stress times the volume [N m].  Like eom_pkg's triangles (and
-beams) the elements have no geometric (initial-stress) stiffness.
+of a mesh).
+
+Sign: the rows are *minus* the strains, as a line item's row is minus its
+extension, so that the static force of the rows (``Equations.preloads``) comes
+out tension positive like a spring's: the stress times the volume,
+``t |A| sigma`` [N m] (and for Triangle5's two curvature rows the matching
+moment resultants ``Q kappa``).  ``H^T S H`` does not depend on the sign.
+
+Like eom_pkg's triangles (and beams) the elements have no geometric
+(initial-stress) stiffness, and they do not turn their nodal forces with the
+nodes (no ``hessian``).
 """
 
 from __future__ import annotations
@@ -289,8 +297,9 @@ class Triangle3(_Triangle):
 
     Notes
     -----
-    Contributes three elastic rows, the local strains ``(eps_x, eps_y, gamma_xy)``,
-    with stiffness ``t |A| C``; their static force is ``t |A|`` times the stress.
+    Contributes three elastic rows, minus the local strains ``(eps_x, eps_y,
+    gamma_xy)`` (see the module docstring), with stiffness ``t |A| C``; their static
+    force is ``t |A|`` times the stress ``(sigma_x, sigma_y, tau_xy)``, tension positive.
     Symbols are allowed in every field; the checks then apply where the value is
     known.
 
@@ -309,7 +318,7 @@ class Triangle3(_Triangle):
         blocks = []
         for (b, trans, _), (gx, gy) in zip(self._node_blocks(ctx), f.grads, strict=True):
             Bi = sp.Matrix([[gx, 0], [0, gy], [gy, gx]])
-            blocks.append((b, Bi * trans))
+            blocks.append((b, -Bi * trans))
         S = self.thickness * f.area * self.material
         z = sp.zeros(3, 3)
         return [Elastic(self, Rows(tuple(blocks), 3, None), S, z, z)]
@@ -353,7 +362,7 @@ class Triangle5(_Triangle):
 
     Notes
     -----
-    Contributes five elastic rows ``(eps_c; kappa)`` with the block-diagonal
+    Contributes five elastic rows, minus ``(eps_c; kappa)``, with the block-diagonal
     stiffness ``diag(t |A| C, Q)``, ``Q = (t/4) integral L^T C L dA`` with
     ``L = [[-eta, 0], [0, xi], [xi, -eta]]`` (the cross terms vanish about the
     centroid; ``integral [xi, eta]^T [xi, eta] dA = (|A|/12) sum_i (xi_i, eta_i)^T
@@ -370,7 +379,7 @@ class Triangle5(_Triangle):
             Bi = sp.Matrix([[gx, 0], [0, gy], [gy, gx], [0, 0], [0, 0]])
             # theta_i: carried to the centroid (1/2 theta n x (-xi, -eta) = (eta, -xi) theta/2)
             Ti = sp.Matrix([gx * eta / 2, -gy * xi / 2, (gy * eta - gx * xi) / 2, gx, gy])
-            blocks.append((b, Bi * trans + Ti * drill))
+            blocks.append((b, -(Bi * trans + Ti * drill)))
         C = self.material
         t, nu = self.thickness, self.poisson_ratio
         g = (1 - nu) / 2
