@@ -37,8 +37,7 @@ from __future__ import annotations
 
 from symeom import Parameter, System
 from symeom.items.triangle import Triangle5
-
-from .cook import COMMON, membrane, parameter_set
+from symeom.models.eom_examples.cook import COMMON, membrane, parameter_set
 
 ARGUMENT = "n"
 
