@@ -1,4 +1,4 @@
-"""Run the Examples sections of the docstrings (analysis, derive, Equations, System)."""
+"""Run the Examples sections of the docstrings (analysis, derive, Equations, System, triangles)."""
 
 from __future__ import annotations
 
@@ -21,6 +21,7 @@ MODULES = [
     "symeom.symbolic.derivation",
     "symeom.symbolic.equations",
     "symeom.symbolic.system",
+    "symeom.items.triangle",
 ]
 
 
