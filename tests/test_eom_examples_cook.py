@@ -27,8 +27,10 @@ from symeom.models.eom_examples import cook as example
 from symeom.symbolic.assembly import signal_name
 
 COOK_REFERENCE = 23.96  # converged vertical deflection of the loaded edge's middle
-#: Derived through symeom.derive.  n = 4 takes ~20 s of CPU (slow); n = 8 (81 bodies) far
-#: longer with the current core, so it is checked through the items alone (see below).
+#: Derived through symeom.derive.  n = 4 takes ~20 s of CPU (slow); n = 8 (81 bodies) takes
+#: ~500 s of CPU with the current core (78 % in the indeterminate preload solve; it matched
+#: eom_pkg's roots and corner deflection when run by hand), so the suite checks n = 8 through
+#: the items alone (see test_finest_mesh_through_the_items).
 DERIVED = (1, 2, pytest.param(4, marks=pytest.mark.slow))
 
 
