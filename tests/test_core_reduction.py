@@ -2,9 +2,7 @@
 
 * massless coordinates: first order when damped (a spring and a damper in
   series), condensed when only sprung (springs in series);
-* ``coordinates="joints"`` (hinge angles), and the automatic switch to it for
-  a symbolic nonholonomic model whose default coordinates would divide by
-  symbolic lever arms;
+* ``coordinates="joints"`` (hinge angles), also for the symbolic bicycle;
 * redundant constraints declared with ``redundant_constraints="least_norm"``;
 * a statically indeterminate preload with a free but unloaded direction;
 * decisions that do not depend on the scale of the numbers.
@@ -116,16 +114,17 @@ def test_joint_coordinates_give_the_hinge_angle():
     assert symeom.derive(s).coordinates == ["bob_x"]  # the default is unchanged
 
 
-def test_symbolic_bicycle_takes_joint_coordinates_by_default():
-    """The fully symbolic Whipple bicycle in default coordinates divides by symbolic lever
-    arms; derive switches to the joint coordinates, says so, and the roots at the
-    benchmark parameters are those of Meijaard et al.'s (2007) benchmark matrices at
+def test_symbolic_bicycle_in_joint_coordinates():
+    """The fully symbolic Whipple bicycle in joint coordinates (steer and wheel hinge
+    angles, then the rear frame's rotations and translations); at the benchmark
+    parameters its roots are those of Meijaard et al.'s (2007) benchmark matrices at
     v = 5 m/s (their M q'' + v C1 q' + (g K0 + v^2 K2) q = 0)."""
     from symeom.models.bicycle import PARAMETERS, bicycle
 
-    with pytest.warns(symeom.ModelWarning, match="joints"):
-        eqs = symeom.derive(bicycle(symbolic="all"))
+    eqs = symeom.derive(bicycle(symbolic="all"), coordinates="joints")
     assert eqs.coordinates[:3] == ["steering_head_angle", "rear_axle_angle", "front_axle_angle"]
+    assert eqs.speeds == ["steering_head_angle_dot", "rear_axle_angle_dot",
+                          "rear_frame_roll_dot"]
     values = {p.name: p.default for p in PARAMETERS}
     values["v"] = 5.0
     s = eig(eqs, **values)

@@ -144,21 +144,19 @@ def test_conventions_agree(eqs_v):
         assert (m - getattr(con, name)).applyfunc(sp.simplify).is_zero_matrix, name
 
 
-# The frame's and the fork's inertias stay numeric: Body's positive-semi-definiteness
-# check evaluates symbolic inertias at random values in [0.7, 1.3], where a product of
-# inertia as large as the moments makes the matrix indefinite (see the report); the
-# all-symbolic derivation (with that check bypassed) also takes ~20-60 s on the shared
-# machine, so a subset is tested.
 SYMBOLIC = ("v", "g", "w", "c", "rF", "rR", "mB", "xB", "zB", "mH", "xH", "zH", "mF", "IFxx",
             "IFyy", "mR", "IRxx", "IRyy")
 
 
-@pytest.mark.xfail(strict=True, raises=symeom.InertiaError,
-                   reason="needs core: Body's inertia check at random symbol values")
-def test_all_symbolic_builds():
-    from symeom.symbolic.assembly import assemble
-
-    assemble(example.bicycle_rider(symbolic="all"))  # runs every item's checks
+def test_all_symbolic_equals_numeric():
+    """Every parameter a symbol (the inertias with their products too), substituted."""
+    sym = _derive(example.bicycle_rider(symbolic="all"))
+    num = _derive(example.bicycle_rider())
+    values = {p.symbol: sp.Rational(repr(p.default)) for p in sym.parameters}
+    assert sym.free_symbols <= set(values)
+    for name, m in sym.matrices().items():
+        diff = np.array((m.xreplace(values) - getattr(num, name)).evalf(30), dtype=float)
+        assert np.all(np.abs(diff) < 1e-20), name
 
 
 def test_symbolic_subset_equals_numeric():

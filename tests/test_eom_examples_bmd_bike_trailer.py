@@ -5,7 +5,7 @@ The two trailer tyres' no-side-slip constraints are one and the same constraint
 lateral contact velocities are equal), which eom_pkg reports as redundant.  The
 model is built with ``redundant_constraints="least_norm"``; symeom's derivation
 does not implement that option yet, so the derivation of the model as shipped is
-``xfail(strict=True)`` here.  Everything else is checked on the *equivalent*
+the shipped system here too.  Everything else is checked on the *equivalent*
 system without the duplicate ``right tire`` constraint (dropping a constraint that
 repeats another changes neither the motion nor, for a nonholonomic constraint
 without reaction stiffness, the equations), which is what the least-norm
@@ -86,8 +86,6 @@ def test_shipped_constraints_are_redundant():
         symeom.derive(strict)
 
 
-@pytest.mark.xfail(strict=True, raises=symeom.RedundantConstraintError,
-                   reason="needs core: derive() with redundant_constraints='least_norm'")
 @pytest.mark.parametrize("v", [2.0, 5.0])
 def test_least_norm_equals_equivalent(eqs_equivalent, v):
     shipped = example.bmd_bike_trailer(v=v)

@@ -8,9 +8,10 @@ The ``constant speed`` nh point fixes the spin, leaving ``(phi, phi', psi')``: t
 rider's mass centre ``a = -r/2`` behind the contact gives the heading equation the
 Chaplygin-sleigh term ``v m2 a psi'`` (a trailing mass behind a no-slip wheel),
 which makes straight running unstable at every speed: a real positive root at low
-speed, an unstable oscillation at higher speed.  The rider's inertia is the file's
-``(sin^2 theta, I2, cos^2 theta I2)`` (first entry not multiplied by I2, kept) with
-the product ``-cos theta sin theta I2`` (matrix entry ``+cos sin I2``).
+speed, an unstable oscillation at higher speed.  The rider's inertia is the tilted rod's
+``I2 (sin^2 theta, 1, cos^2 theta)`` (the file's first entry lacks the I2, which no
+body has: see the model) with the product ``-cos theta sin theta I2`` (matrix entry
+``+cos sin I2``).
 
 symeom's state has 6 entries (coordinates wheel x, y, roll, yaw; speeds y', yaw'):
 3 non-zero roots and 3 zero ones (forward position, lateral position, heading).
@@ -36,7 +37,7 @@ I2 = M2 * L2**2 / 12
 
 def _hand_roots(v: float) -> np.ndarray:
     bodies = [LeaningBody(M, 0.0, R, M * R**2 / 4, M * R**2 / 4),
-              LeaningBody(M2, -R / 2, R, np.sin(TH) ** 2, np.cos(TH) ** 2 * I2,
+              LeaningBody(M2, -R / 2, R, np.sin(TH) ** 2 * I2, np.cos(TH) ** 2 * I2,
                           np.cos(TH) * np.sin(TH) * I2)]
     return lateral_roots(bodies, M * R**2 / 2, R, v, G)
 
@@ -64,7 +65,7 @@ def test_at_rest_an_inverted_pendulum():
     nonzero, _ = split_roots(np.linalg.eigvals(A), A)
     # the rider's lean inertia about the ground line: Ixx2 + m2 r^2; its yaw coupling with
     # lean (Ixz - m2 a c) does not matter at v = 0 (psi'' = 0 decouples only through M):
-    bodies_M = np.array([[M * R**2 + M * R**2 / 4 + M2 * R**2 + np.sin(TH) ** 2,
+    bodies_M = np.array([[M * R**2 + M * R**2 / 4 + M2 * R**2 + np.sin(TH) ** 2 * I2,
                           np.cos(TH) * np.sin(TH) * I2 + M2 * (R / 2) * R],
                          [np.cos(TH) * np.sin(TH) * I2 + M2 * (R / 2) * R,
                           M * R**2 / 4 + np.cos(TH) ** 2 * I2 + M2 * (R / 2) ** 2]])

@@ -487,11 +487,11 @@ GOOD = {"modulus": 1.0, "poisson_ratio": 0.3, "thickness": 0.01}
     ({"thickness": 0}, symeom.MaterialError, "thickness must be positive"),
     ({"poisson_ratio": 0.5}, symeom.MaterialError, r"poisson_ratio must lie in \(-1, 0.5\)"),
     ({"poisson_ratio": -1}, symeom.MaterialError, r"poisson_ratio must lie in \(-1, 0.5\)"),
-    ({"modulus": float("nan")}, symeom.NonFiniteError, "modulus must be finite"),
-    ({"thickness": float("inf")}, symeom.NonFiniteError, "thickness must be finite"),
+    ({"modulus": float("nan")}, symeom.NonFiniteError, "modulus is not finite"),
+    ({"thickness": float("inf")}, symeom.NonFiniteError, "thickness is not finite"),
     ({"locations": ((0, 0, 0), (1, float("nan"), 0), (0, 1, 0))}, symeom.NonFiniteError,
-     "location 2 must be finite"),
-    ({"modulus": sp.oo}, symeom.NonFiniteError, "modulus must be finite"),
+     "location 2 is not finite"),
+    ({"modulus": sp.oo}, symeom.NonFiniteError, "modulus is not finite"),
 ])
 def test_bad_input_names_the_item(cls, kw, error, message):
     args = {"bodies": ("a", "b", "c"), "locations": ((0, 0, 0), (1, 0, 0), (0, 1, 0)), **GOOD,

@@ -18,6 +18,12 @@ Quirks of the input file, kept on purpose:
 * the right wheel's road contact repeats the name ``front road`` (of the
   bicycle's front wheel); here it is ``front road 2``.
 
+Changed on purpose: the file's trailer inertia (1, 1, 3) kg m^2 is no body's
+(3 > 1 + 1), which symeom refuses.  The trailer's roll and pitch are fixed by
+its two wheel contacts and the hitch, so those two moments never enter the
+equations; the defaults here are Ixx = Iyy = 1.5 kg m^2 (= Izz / 2, the smallest
+that satisfy the triangle inequality), and the roots are the file's.
+
 The two trailer tyres' no-side-slip constraints are the same constraint (the
 wheels share the trailer's axle line), which eom_pkg reports as redundant; the
 system accepts redundant constraints on purpose
@@ -45,8 +51,8 @@ ARGUMENT = "v"
 
 PARAMETERS = BICYCLE_PARAMETERS + (
     Parameter("m_trailer", 15.0, "kg", "trailer mass"),
-    Parameter("Ixx_trailer", 1.0, "kg m^2", "trailer inertia Ixx"),
-    Parameter("Iyy_trailer", 1.0, "kg m^2", "trailer inertia Iyy"),
+    Parameter("Ixx_trailer", 1.5, "kg m^2", "trailer inertia Ixx (file: 1, see docstring)"),
+    Parameter("Iyy_trailer", 1.5, "kg m^2", "trailer inertia Iyy (file: 1, see docstring)"),
     Parameter("Izz_trailer", 3.0, "kg m^2", "trailer inertia Izz"),
     Parameter("m_trailer_load", 20.0, "kg", "mass whose weight loads the trailer (sic)"),
     Parameter("m_tw", 2.0, "kg", "trailer wheel mass"),

@@ -13,11 +13,15 @@ plane.  The wheel contact is a ``rigid_point`` (x and z, *without*
 carry their weight (``load``s of ``-g m``, g = 9.8).  Input ``servo``: a torque
 about the line hub -> contact; output ``sensor``: the roll rate (global frame).
 
-Quirks of the input file, kept on purpose (they define eom_pkg's numbers):
+Quirks of the input file:
 
-* the rider's ``momentsofinertia`` are ``(sin^2 theta, I2, cos^2 theta I2)``:
-  the first entry is not multiplied by ``I2`` (0.5 instead of 0.0417 kg m^2);
-* the sensor's and actuator's fields ``penalty`` and ``active`` are unknown to
+* changed on purpose: the file's rider ``momentsofinertia`` are ``(sin^2 theta, I2,
+  cos^2 theta I2)``, the first entry not multiplied by ``I2`` (0.5 instead of
+  0.0417 kg m^2).  No body has those moments (with the product of inertia the
+  principal moments are 0.038, 0.083 and 0.504 > 0.038 + 0.083), and symeom refuses
+  them; the rod's own ``I2 (sin^2 theta, 1, cos^2 theta)`` is used, so the roots
+  are not eom_pkg's;
+* kept: the sensor's and actuator's fields ``penalty`` and ``active`` are unknown to
   eom_pkg and ignored (with warnings); they have no counterpart here.
 
 The wheel contact has no ``rolling_axis``: its tangent stiffness treats the
@@ -81,7 +85,7 @@ def ex_15(symbolic=(), **values) -> System:
     s.add(Body("wheel", mass=m, inertia=(m * r**2 / 4, m * r**2 / 2, m * r**2 / 4),
                location=(0, 0, r), velocity=(v, 0, 0), angular_velocity=(0, v / r, 0)))
     rider_at = (-r / 2, 0, r)
-    s.add(Body("rider", mass=m2, inertia=(st**2, i2, ct**2 * i2),  # sic: st^2, not st^2 i2
+    s.add(Body("rider", mass=m2, inertia=(st**2 * i2, i2, ct**2 * i2),  # the file: st^2
                products=(0, 0, -ct * st * i2), location=rider_at, velocity=(v, 0, 0)))
     s.add(Load("weight", "wheel", (0, 0, r), force=(0, 0, -m * g)))
     s.add(Load("rider-weight", "rider", rider_at, force=(0, 0, -m2 * g)))

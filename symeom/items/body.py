@@ -8,7 +8,6 @@ import numpy as np
 import sympy as sp
 
 from ..errors import InertiaError, ModelError
-from ..parameters import numeric_point
 from ._base import nonnegative, scalar, vector3
 from ._contrib import Inertia
 from ._geometry import skew
@@ -102,20 +101,19 @@ class Body:
             nonnegative(moment, self.name, f"inertia I{axis}{axis}", InertiaError,
                         f"moment of inertia I{axis}{axis}")
         J = self.inertia_matrix
-        if not J.free_symbols:
-            ev = np.linalg.eigvalsh(np.array(J.evalf(), dtype=float))
-        else:
-            ev = np.linalg.eigvalsh(np.array(J.xreplace(numeric_point(J.free_symbols)).evalf(),
-                                             dtype=float))
+        if J.free_symbols:
+            # with symbols only their assumptions can decide (a random point cannot: a
+            # product of inertia may be large next to the moments of the model's own values)
+            self._triangle_symbolic()
+            return
+        ev = np.linalg.eigvalsh(np.array(J.evalf(), dtype=float))
         big = max(abs(ev).max(), 1e-300)
         if ev.min() < -1e-9 * big:
             raise InertiaError(
                 self.name,
                 f"inertia matrix is not positive semi-definite (eigenvalues {np.round(ev, 6)})",
             )
-        if J.free_symbols:
-            self._triangle_symbolic()
-        elif ev.min() > 1e-12 * big and ev[2] > (ev[0] + ev[1]) * (1 + 1e-9):
+        if ev.min() > 1e-12 * big and ev[2] > (ev[0] + ev[1]) * (1 + 1e-9):
             raise InertiaError(
                 self.name,
                 f"principal moments of inertia {', '.join(f'{e:.6g}' for e in ev)} violate the "
@@ -137,21 +135,31 @@ class Body:
                                               "triangle inequality: no body has them")
 
     def _check(self) -> None:
-        """Refuse a negative mass, an inertia that is not positive semi-definite, or a spin
-        that is not about a principal axis."""
-        point = numeric_point(self.mass.free_symbols | self.inertia_matrix.free_symbols)
-        mval = float(self.mass.xreplace({s: point.get(s, 1.0) for s in self.mass.free_symbols}))
-        if mval < 0:
-            raise InertiaError(self.name, f"negative mass {self.mass}")
-        inertia = np.array(self.inertia_matrix.xreplace(point).evalf(), dtype=float)
-        ev = np.linalg.eigvalsh(inertia)
-        if ev.min() < -1e-9 * max(1.0, abs(ev).max()):
-            raise InertiaError(
-                self.name,
-                f"inertia matrix is not positive semi-definite (eigenvalues {np.round(ev, 6)})",
-            )
-        if any(c != 0 for c in self.angular_velocity):
-            c = self.angular_velocity.cross(self.inertia_matrix * self.angular_velocity)
-            if any(sp.simplify(e) != 0 for e in c):
-                raise ModelError(self.name, "angular_velocity must be along a principal axis "
-                                            "(the body is not spinning about an axis of symmetry)")
+        """Refuse a spin that the linearization cannot represent.
+
+        EoM's (and symeom's) coordinates are small rotations about axes that do not
+        turn with the nominal spin, and the gyroscopic term is ``-skew(I w0)``.  That
+        is exact when the body is symmetric about its spin axis (the inertia does not
+        change as it turns: a wheel, a rotor).  About any other axis the inertia in
+        those axes varies with the spin angle, the coefficients are periodic, and the
+        constant-coefficient result would be wrong (a stable pair instead of the
+        intermediate-axis instability), so it is refused.
+        """
+        w = self.angular_velocity
+        if all(c == 0 for c in w):
+            return
+        J = self.inertia_matrix
+        if any(sp.simplify(e) != 0 for e in w.cross(J * w)):
+            raise ModelError(self.name, "angular_velocity must be along a principal axis of "
+                                        "inertia (the body would not spin steadily)")
+        n2 = sp.simplify(w.dot(w))
+        P = sp.eye(3) - (w * w.T) / n2
+        across = P * J * P
+        iso = across - (across.trace() / 2) * P
+        if any(sp.simplify(e) != 0 for e in iso):
+            raise ModelError(
+                self.name, "spins about an axis that is not an axis of symmetry: the moments "
+                "of inertia across the spin axis differ (or cannot be shown equal), and the "
+                "linearization about a steady spin in non-spinning axes is exact only for a "
+                "body symmetric about its spin axis; give equal moments across the axis, or "
+                "model the spinning part as a symmetric rotor of its own")

@@ -8,10 +8,12 @@ every relative motion.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import sympy as sp
 
+from ..errors import ModelWarning
 from ._base import body_name, check_count, matrix, pair, scalar, vector3
 from ._contrib import Constraint, Elastic, point_hessian, point_rows
 from ._geometry import check_unit_axis, direction_rows
@@ -91,7 +93,28 @@ class RigidPoint(_PointItem):
         rows, bf, bm, unit, radii = _point_rows(self, ctx)
         if rows.nrows == 0:
             return []
+        self._warn_if_rolling_without_axis(ctx, radii)
         return [Constraint(self, rows, True, _hessian(self, rows, bf, bm, unit, radii))]
+
+    def _warn_if_rolling_without_axis(self, ctx, radii) -> None:
+        """A contact of a spinning body off its spin axis without ``rolling_axis``.
+
+        Without it the tangent stiffness treats the contact as a material point of
+        the wheel held in place, which adds a spurious stiffness (``-m g r`` in
+        pitch for a wheel on the ground) and can make a rolling disc look unstable
+        at every speed.  An axle or hub on the spin axis is not a contact.
+        """
+        if self.rolling_axis is not None or self.forces == 0 or self.moments == 3:
+            return
+        for b, r in zip(self.bodies, radii, strict=True):
+            w = ctx.body(b, self.name).angular_velocity
+            if any(c != 0 for c in w) and any(sp.simplify(c) != 0 for c in w.cross(r)):
+                warnings.warn(
+                    f"item '{self.name}': a contact of the spinning body '{b}' away from its "
+                    "spin axis has no rolling_axis, so it is held as a material point of the "
+                    "body (a spurious stiffness against the spin; a rolling wheel needs "
+                    "rolling_axis along its axle)", ModelWarning, stacklevel=4)
+                return
 
 
 @dataclass(frozen=True, init=False)

@@ -52,12 +52,11 @@ nodes (no ``hessian``).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import sympy as sp
 
-from ..errors import GeometryError, MaterialError, ModelError, NonFiniteError
+from ..errors import GeometryError, MaterialError, ModelError
 from ..parameters import to_sympy
 from ._base import body_name
 from ._contrib import Elastic, Rows
@@ -65,20 +64,9 @@ from ._geometry import _numeric, perpendicular_basis, skew
 
 
 def _finite(value, item: str, field: str) -> sp.Expr:
-    """An exact SymPy scalar from ``value``; NaN or infinity is a NonFiniteError."""
-    if isinstance(value, float):  # also numpy.float64, whose repr to_sympy cannot read
-        value = float(value)
-        if not math.isfinite(value):
-            raise NonFiniteError(item, f"{field} must be finite, got {value!r}")
-    try:
-        expr = to_sympy(value)
-    except (TypeError, ValueError, sp.SympifyError):
-        raise ModelError(item, f"{field} must be a number or expression, got {value!r}") from None
-    if not isinstance(expr, sp.Expr):
-        raise ModelError(item, f"{field} must be a scalar, got {value!r}")
-    if expr.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
-        raise NonFiniteError(item, f"{field} must be finite, got {value!r}")
-    return expr
+    """An exact SymPy scalar from ``value`` (the checks of :func:`symeom.parameters.to_sympy`:
+    NaN or infinity is a NonFiniteError, a string or a complex number a FieldError)."""
+    return to_sympy(value, item, field)
 
 
 def _three(value, item: str, field: str) -> tuple:

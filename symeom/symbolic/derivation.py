@@ -34,6 +34,7 @@ from .assembly import (
 )
 from .blocks import Accumulator, ReducedRows, padded_maps, tidy
 from .equations import Equations
+from .generic import GenericMatrix
 from .linalg import Field, product, solve_exact
 from .massless import eliminate_massless
 from .preload import Statics
@@ -71,12 +72,10 @@ def derive(
         the others.  So a pendulum hinged at its pivot gets its bob's ``x``
         (the first free coordinate), not the hinge angle: pass
         ``coordinates=["bob_pitch"]`` or ``"joints"`` for the angle (any
-        independent choice gives the same dynamics).  A nonholonomic model whose
-        default coordinates would divide by long symbolic lever arms (a fully
-        symbolic bicycle: more than 15 minutes, against seconds) gets
-        ``"joints"`` instead, with a :class:`~symeom.errors.ModelWarning`; its
-        numeric build keeps the default, so pass ``coordinates=`` where the two
-        must agree.
+        independent choice gives the same dynamics, and the choice never
+        depends on which parameters are symbols).  Joint coordinates also keep
+        symbolic results short: a fully symbolic bicycle's A has 64 k
+        operations in the default coordinates, 8 k in ``"joints"``.
     speeds : list, optional
         Independent speeds of a nonholonomic system (names ``<coordinate>_dot``
         or combinations of them); default chosen as for ``coordinates``.
@@ -103,13 +102,6 @@ def derive(
     t0 = time.perf_counter()
     asm = assemble(system)
     part, dropped = partition(asm, _preference(asm), coordinates)
-    if coordinates is None and asm.nonholonomic and _divides_by_symbols(part):
-        part, dropped = partition(asm, _preference(asm), "joints")
-        warnings.warn(
-            f"{system.name}: the default coordinates would make the nonholonomic reduction "
-            "divide by symbolic lever arms (slow, and a large result); using "
-            f"coordinates='joints' instead: {part.names}.  Pass coordinates= to choose.",
-            ModelWarning, stacklevel=2)
     q_names = part.names
     nq = part.nq
 
@@ -155,7 +147,7 @@ def derive(
         for c in asm.nonholonomic:
             owners.append((c, r, c.nrows))
             r += c.nrows
-        check_independent(A_nh, owners, "constraints")
+        A_nh, B_nh = _independent_nonholonomic(system, A_nh, B_nh, owners)
         qdot = [f"{q}_dot" for q in q_names]
         S, v_names = partition_dense(A_nh, qdot, list(range(nq)), speeds, what="speed")
         # small dense algebra over the q, all in one field (converted once)
@@ -252,16 +244,6 @@ def _add_elastic(part, pl, vblocks, Mq: Accumulator, Cq: Accumulator, Kq: Accumu
     return ReducedRows(cols, f.matrix(H))
 
 
-def _divides_by_symbols(part, limit: int = 100) -> bool:
-    """Whether the dependent coordinates follow from the independent ones through
-    divisions by expressions in the symbols, in a map of more than ``limit``
-    operations (a symbolic bicycle's 405; a truck-trailer's hitch, 5)."""
-    entries = [e for m in part.maps for e in m.mat if e != 0]
-    if not any(sp.fraction(e)[1].free_symbols for e in entries):
-        return False
-    return sum(sp.count_ops(e) for e in entries) > limit
-
-
 def _tangent_stiffness(asm: Assembly, statics: Statics, Kq: Accumulator) -> None:
     """Add the Hessians that survive the reduction, with the preloads they need."""
     for placed in asm.constraints + asm.elastic:
@@ -336,6 +318,32 @@ def _outputs(asm: Assembly, part, R, S, convention: str):
         if it.actuator is not None:
             D[i, act_names.index(it.actuator)] = it.actuator_gain
     return Cq, Cv, Ca, D
+
+
+def _independent_nonholonomic(system, A_nh, B_nh, owners):
+    """The nonholonomic rows, in ``q``, without those that repeat others.
+
+    Repeated rows are refused, unless the system declares redundant constraints
+    (``redundant_constraints="least_norm"``): a velocity constraint carries no static
+    reaction, so a repeated one is simply left out (two trailer tyres on one axle).
+    """
+    if system.redundant_constraints != "least_norm":
+        check_independent(A_nh, owners, "constraints")
+        return A_nh, B_nh
+    keep, drop = GenericMatrix(A_nh).independent_rows()
+    if not drop:
+        return A_nh, B_nh
+    names = []
+    for con, r0, n in owners:
+        if any(r0 <= r < r0 + n for r in drop) and con.name not in names:
+            names.append(con.name)
+    warnings.warn(
+        f"{system.name}: redundant nonholonomic constraints accepted as declared "
+        f"(redundant_constraints='least_norm'): {', '.join(map(repr, names))} repeat(s) "
+        f"what the others impose ({len(drop)} dependent row(s)); left out",
+        ModelWarning, stacklevel=3)
+    cols = list(range(A_nh.cols))
+    return A_nh.extract(keep, cols), B_nh.extract(keep, cols)
 
 
 def _nh_solve_map(A_nh, qdot, v_names):

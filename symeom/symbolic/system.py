@@ -30,11 +30,12 @@ class System:
         What :func:`~symeom.derive` does with holonomic constraints that repeat
         what others already impose.  ``"error"`` refuses them
         (:class:`~symeom.errors.RedundantConstraintError`); ``"least_norm"``
-        accepts them on purpose (e.g. four vertical links holding one block):
-        the kinematics use an independent subset, and the statically
-        indeterminate reactions are shared by least norm, the limit of equally
-        stiff constraints (EoM's pseudo-inverse), with a
-        :class:`~symeom.errors.ModelWarning` naming the items.
+        accepts them on purpose (e.g. four vertical links holding one block,
+        two trailer tyres on one axle): the kinematics use an independent
+        subset, and the statically indeterminate reactions are shared by least
+        norm, the limit of equally stiff constraints (EoM's pseudo-inverse);
+        a repeated nonholonomic constraint (no reaction) is left out.  A
+        :class:`~symeom.errors.ModelWarning` names the items.
 
     Notes
     -----
