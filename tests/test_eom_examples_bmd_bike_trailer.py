@@ -145,18 +145,13 @@ def test_conventions_agree(eqs_equivalent):
         assert (m - getattr(con, name)).applyfunc(sp.simplify).is_zero_matrix, name
 
 
-# The whole model has 36 parameters, the bicycle's frame and fork inertias cannot be
-# symbolic yet (see test_eom_examples_bicycle_rider.py), and the all-symbolic bicycle
-# alone is slow: the trailer's parameters with the speed and gravity are tested.
-SYMBOLIC = ("v", "g", "m_trailer", "Izz_trailer", "m_trailer_load", "m_tw", "Iyy_tw",
-            "r_trailer")
-
-
-def test_symbolic_subset_equals_numeric():
-    sym = symeom.derive(equivalent(symbolic=SYMBOLIC), convention="eom")
+@pytest.mark.slow
+def test_all_symbolic_equals_numeric():
+    """All 36 parameters symbolic (about 30-60 s), substituted."""
+    sym = symeom.derive(equivalent(symbolic="all"), convention="eom")
     num = symeom.derive(equivalent(symbolic=()), convention="eom")
     values = {p.symbol: sp.Rational(repr(p.default)) for p in sym.parameters}
-    assert sym.free_symbols == set(values)
+    assert sym.free_symbols <= set(values)  # constrained pitch inertias drop out
     for name, m in sym.matrices().items():
         got = np.array(m.xreplace(values).evalf(30), dtype=float)
         want = np.array(getattr(num, name).evalf(30), dtype=float)

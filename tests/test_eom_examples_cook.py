@@ -1,8 +1,8 @@
 """eom_pkg's Cook's membrane of constant-strain triangles (numbers shared: n = 1, 2, 4, 8).
 
 Checked: eom_pkg's roots and its static deflection of the top right corner, through
-``symeom.derive`` (n = 1, 2, 4; n = 8 through the independent NumPy path of
-``membrane_fe``, see ``test_finest_mesh_through_the_items``); the same item table; that
+``symeom.derive`` (n = 1, 2, 4, 8) and, for n = 8, also through the independent NumPy
+path of ``membrane_fe`` (``test_finest_mesh_through_the_items``); the same item table; that
 the model is conservative and its roots are those of ``K_el`` and the node masses; the
 static solution against Cook's converged value; both conventions; symbols.
 
@@ -27,11 +27,11 @@ from symeom.models.eom_examples import cook as example
 from symeom.symbolic.assembly import signal_name
 
 COOK_REFERENCE = 23.96  # converged vertical deflection of the loaded edge's middle
-#: Derived through symeom.derive.  n = 4 takes ~20 s of CPU (slow); n = 8 (81 bodies) takes
-#: ~500 s of CPU with the current core (78 % in the indeterminate preload solve; it matched
-#: eom_pkg's roots and corner deflection when run by hand), so the suite checks n = 8 through
-#: the items alone (see test_finest_mesh_through_the_items).
-DERIVED = (1, 2, pytest.param(4, marks=pytest.mark.slow))
+#: Derived through symeom.derive: every mesh of eom_pkg's table (n = 8, 81 bodies and 288
+#: states, takes about 10 s; the sparse core does not solve the preload of a mesh, whose
+#: reduced Hessians vanish).  n = 8 is also checked through the items alone
+#: (test_finest_mesh_through_the_items), an independent path.
+DERIVED = (1, 2, 4, pytest.param(8, marks=pytest.mark.slow))
 
 
 def node(i, j, n, axis):
@@ -96,7 +96,7 @@ def test_conservative_and_stiffness_is_the_elastic_one(derived, n):
 
 def test_finest_mesh_through_the_items():
     """n = 8 (288 states): eom_pkg's roots and corner deflection from the items' own rows and
-    stiffness, assembled without the symbolic core (which takes too long there)."""
+    stiffness, assembled without the symbolic core: an independent path."""
     system = example.cook(n=8)
     coords = free_coordinates(8)
     K = assemble(system, coords)
@@ -140,10 +140,16 @@ def test_conventions_agree(derived):
         assert m == getattr(derived[1], name), name
 
 
-def test_symbolic_equals_numeric(derived):
-    """The material, masses, load and plane symbolic (n = 1).  The in-plane geometry is slow
-    with the current core (the width alone ~9 s; ``symbolic="all"`` over 15 min at n = 1: the
-    statically indeterminate preload is solved as one symbolic KKT system)."""
+def test_all_symbolic_equals_numeric(derived):
+    """Every parameter but the mesh size n symbolic (n = 1), substituted."""
+    sym = symeom.derive(example.cook(n=1, symbolic="all"), convention="eom")
+    values = {p.symbol: sp.Rational(str(p.default)) for p in sym.parameters}
+    for name, m in sym.matrices().items():
+        assert sp.simplify(m.xreplace(values) - getattr(derived[1], name)).is_zero_matrix, name
+
+
+def test_symbolic_material_equals_numeric(derived):
+    """The material, masses, load and plane symbolic (n = 1): K is proportional to E t."""
     names = ("E", "nu", "t", "m", "I", "F", "z")
     sym = symeom.derive(example.cook(n=1, symbolic=names), convention="eom")
     values = {p.symbol: sp.Rational(str(p.default)) for p in sym.parameters}

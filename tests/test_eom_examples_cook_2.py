@@ -145,10 +145,8 @@ def test_conventions_agree(derived):
 
 
 def test_symbolic_equals_numeric(derived):
-    """Modulus, thickness, masses, load and plane symbolic (n = 1).  With the current core nu
-    alone takes ~18 s here, the width ~110 s, ``symbolic="all"`` over 15 min (see cook)."""
-    names = ("E", "t", "m", "I", "F", "z")
-    sym = symeom.derive(cook_2.cook_2(n=1, symbolic=names), convention="eom")
+    """Every parameter but the mesh size n symbolic (n = 1), substituted."""
+    sym = symeom.derive(cook_2.cook_2(n=1, symbolic="all"), convention="eom")
     values = {p.symbol: sp.Rational(str(p.default)) for p in sym.parameters}
     for name, m in sym.matrices().items():
         assert sp.simplify(m.xreplace(values) - getattr(derived[1, 1.0], name)).is_zero_matrix, \

@@ -101,17 +101,14 @@ def test_no_inputs_or_outputs_and_zero_speed_refused(eqs_u):
         example.genta_bike(u=0)
 
 
-# The all-symbolic derivation (17 symbols) takes several minutes on the shared machine
-# (> 4 min CPU, not finished; without the rake 35 s), so a subset is tested (~6 s):
-SYMBOLIC = ("u", "C", "g", "m_bike", "m_fork", "Ixx_bike", "Izz_bike", "I_fork", "tn",
-            "x_front", "x_rear")
-
-
-def test_symbolic_subset_equals_numeric():
-    sym = symeom.derive(example.genta_bike(symbolic=SYMBOLIC), convention="eom")
+@pytest.mark.slow
+def test_all_symbolic_equals_numeric():
+    """All 17 parameters symbolic (about 10-25 s: the rake angle makes the head-axis
+    geometry trigonometric), substituted."""
+    sym = symeom.derive(example.genta_bike(symbolic="all"), convention="eom")
     num = symeom.derive(example.genta_bike(), convention="eom")
     values = {p.symbol: sp.Rational(repr(p.default)) for p in sym.parameters}
-    assert sym.free_symbols == set(values)
+    assert sym.free_symbols <= set(values)  # constrained pitch inertias drop out
     for name, m in sym.matrices().items():
         got = np.array(m.xreplace(values).evalf(30), dtype=float)
         want = np.array(getattr(num, name).evalf(30), dtype=float)
