@@ -13,8 +13,12 @@ angles psi_i and mass centres c_i follow.  With the thin-rod inertias
 
 and the roots of ``m_eff s^2 + c_eff s + k_eff``; T0 is the spring's preload
 (tension).  Checks: eom_pkg's roots, preloads and dc gain; the Lagrangian at
-the defaults and at another geometry; both conventions (nothing moves); a
-symbolic (k, c) derivation.
+the defaults and at another geometry; both conventions (nothing moves);
+symbolic derivations of the spring, the masses and gravity.  Not ``symbolic="all"``:
+with the lengths and the angle symbolic the joint point is a nested radical (the
+closed-form intersection of two circles), every lever arm carries it, and the
+derivation does not finish in minutes; the geometry is checked numerically at two
+configurations instead.
 """
 
 from __future__ import annotations
