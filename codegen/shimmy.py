@@ -647,9 +647,51 @@ class NumericModel(_NumericCore):
         """
         self._keywords_only(args, "state_space")
         values, batch = self._values(params)
+        if not batch:
+            point = self._state_space_point(values)
+            if point is not None:
+                return point
         mats, mask, problems = self._checked(values, batch, Matrices._fields)
         ss = self._state_space(mats, values)
         return StateSpaceMatrices(*self._finish(ss, batch, mask, problems))
+
+    def _state_space_point(self, values):
+        """A, B, C, D at a single point with plain 2-D arrays (no batch machinery).
+
+        None where a matrix is not finite or M is not symmetric positive definite: the
+        general path then names the problem.
+        """
+        with np.errstate(all="ignore"):
+            mats = self._select(self._evaluate(values))
+            if not np.isfinite(np.concatenate([m.ravel() for m in mats])).all():
+                return None
+            M = mats.M
+            nv = M.shape[0]
+            if nv and np.abs(M - M.T).max() > 1e-9 * np.abs(M).max():
+                return None
+            try:
+                if nv:
+                    np.linalg.cholesky(M)
+            except np.linalg.LinAlgError:
+                return None
+            R, S, F, G, Ca = mats.R, mats.S, mats.F, mats.G, mats.Ca
+            nq, nu = R.shape[0], F.shape[1]
+            has_g, has_ca = "G" not in self._zero, "Ca" not in self._zero
+            X = np.linalg.solve(M, np.hstack([mats.K, mats.C, F] + ([G] if has_g else [])))
+            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
+            A = np.empty((nq + nv, nq + nv))
+            A[:nq, :nq], A[:nq, nq:], A[nq:, :nq], A[nq:, nq:] = R, S, -MK, -MC
+            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
+            if has_ca:
+                Cq, Cv, D = Cq - Ca @ MK, Cv - Ca @ MC, D + Ca @ MF
+            B = np.empty((nq + nv, nu))
+            if has_g:
+                MG = X[:, nq + nv + nu :]
+                B[:nq], B[nq:] = S @ MG, MF - MC @ MG
+                D = D + Cv @ MG
+            else:
+                B[:nq], B[nq:] = 0.0, MF
+            return StateSpaceMatrices(A, B, np.hstack([Cq, Cv]), D)
 
     def subsystem(self, inputs=None, outputs=None):
         """The same model with only some inputs and outputs (indices, in the given order).

@@ -82,18 +82,22 @@ def evaluate_transfer(
             return out
     if method in ("auto", "modal"):
         lam, V = np.linalg.eig(A)
-        # eig's columns have unit norm, so cond(V) <= n^(n/2) / |det V| (Hadamard): a cheap
-        # sufficient test; the SVD-based condition number only where it is inconclusive.
-        det = np.abs(np.linalg.det(V))
-        with np.errstate(divide="ignore"):
-            bound = n ** (n / 2) / det
+        # eig's columns have unit norm, so ||V||_F = sqrt(n) and cond(V) <= sqrt(n) ||V^-1||_F:
+        # a cheap sufficient test with the inverse the residues need anyway; the SVD-based
+        # condition number only where it is inconclusive.
+        with np.errstate(all="ignore"):
+            try:
+                W = np.linalg.inv(V)
+                bound = np.sqrt(n) * np.sqrt((np.abs(W) ** 2).sum(axis=(-2, -1)))
+            except np.linalg.LinAlgError:
+                W, bound = None, np.inf
         ok = bool(np.all(bound <= MODAL_COND_MAX))
-        if not ok:
+        if not ok and W is not None:
             cond = np.linalg.cond(V)
             ok = bool(np.all(np.isfinite(cond)) and np.all(cond <= MODAL_COND_MAX))
-        if method == "modal" or ok:
+        if (method == "modal" or ok) and W is not None:
             CV = C @ V  # S + (p, n)
-            WB = np.linalg.solve(V, B.astype(complex))  # S + (n, m)
+            WB = W @ B  # S + (n, m)
             p, m = CV.shape[-2], WB.shape[-1]
             # residues R[i, j, k] = CV[i, k] WB[k, j], flattened to (p m, n) for one matmul
             R = (CV[..., :, None, :] * np.swapaxes(WB, -1, -2)[..., None, :, :])
