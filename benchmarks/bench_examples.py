@@ -127,6 +127,14 @@ def measure(name: str, limit_s: float = 120.0) -> dict:
                 eqs = symeom.derive(build(**kwargs), convention="eom")
             except TimeoutError:
                 out[f"{key}_s"], out["symbols"] = None, len(build(**kwargs).parameters)
+                # the joint coordinates (hinge angles) keep symbolic constraint maps short
+                signal.alarm(int(limit_s))
+                t0 = time.perf_counter()
+                try:
+                    symeom.derive(build(**kwargs), convention="eom", coordinates="joints")
+                    out["joints_s"] = time.perf_counter() - t0
+                except TimeoutError:
+                    out["joints_s"] = None
                 continue
             finally:
                 signal.alarm(0)
@@ -162,6 +170,8 @@ def markdown(res: dict) -> str:
         arg = f"`{e['argument']}`" if e["argument"] else "-"
         sym = s(e["symbolic_s"]) if e.get("symbolic_s") is not None else \
             f"> {res['limit_s']:.0f} s"
+        if e.get("symbolic_s") is None and e.get("joints_s") is not None:
+            sym += f" ({s(e['joints_s'])} in joint coordinates)"
         lines.append(f"| `{name}` | {what} | {e['states']} | {arg} | {check} | "
                      f"{s(e['numeric_s'])} / {sym} ({e['symbols']} symbols) |")
     lines += ["", f"Times: one cold derivation each (`python benchmarks/bench_examples.py`, "
