@@ -4,10 +4,9 @@ Derivations timed (wall clock, build + derivation + state matrix):
 
 * ``symeom, v``: :func:`symeom.models.bicycle.bicycle_equations` symbolic in the speed
   only, state matrix from ``Equations.state_space()``;
-* ``symeom, all``: every parameter symbolic; the state matrix
-  ``[[R, S], [-M^-1 K, -M^-1 C]]`` by Cramer's rule (``Matrix.cramer_solve``,
-  uncancelled, like the peer's): ``Equations.state_space()`` solves over the
-  rational-function field of the 25 symbols, which did not finish in 10 min;
+* ``symeom, all``: every parameter symbolic, also through
+  ``Equations.state_space()`` (which solves the mass matrix block by block and
+  leaves a block with many symbols as nested fractions);
 * ``sympy KanesMethod (variant), all``: a Kane's-method model of the same
   bicycle written here (:func:`kane_bicycle`: yaw, lean, pitch, steer and wheel
   rates; the front-contact velocity as 3 constraints and its height as the
@@ -82,13 +81,8 @@ def evaluate(A: sp.Matrix, values: dict) -> np.ndarray:
 
 # ------------------------------------------------------------------ symeom
 def symeom_state_matrix(symbolic) -> sp.Matrix:
-    """Build, derive and form the state matrix with symeom."""
-    eqs = bicycle_equations(symbolic=symbolic)
-    if symbolic == "all":
-        sol = eqs.M.cramer_solve(sp.Matrix.hstack(eqs.K, eqs.C))
-        nq = len(eqs.coordinates)
-        return sp.Matrix(sp.BlockMatrix([[eqs.R, eqs.S], [-sol[:, :nq], -sol[:, nq:]]]))
-    return eqs.state_space()[0]
+    """Build, derive and form the state matrix with symeom's own API."""
+    return bicycle_equations(symbolic=symbolic).state_space()[0]
 
 
 # -------------------------------------------------------------- SymPy peer

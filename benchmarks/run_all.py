@@ -132,6 +132,14 @@ def _write_table(out_dir: Path, meta: dict, results: dict) -> None:
             bicycle = json.loads(cand.read_text())
             break
     table = markdown(results, meta, bicycle)
+    scaling = out_dir / "scaling.json"
+    if scaling.exists():
+        import bench_scaling
+
+        peer_ops = {r["derivation"].replace("sympy KanesMethod ", "KanesMethod "):
+                    r["count_ops_A"] for r in (bicycle or {}).get("rows", [])
+                    if r["derivation"].startswith("sympy")}
+        table += "\n" + bench_scaling.markdown(json.loads(scaling.read_text()), peer_ops)
     (out_dir / "README_table.md").write_text(table)
     print(table)
 
