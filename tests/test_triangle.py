@@ -490,7 +490,7 @@ GOOD = {"modulus": 1.0, "poisson_ratio": 0.3, "thickness": 0.01}
     ({"modulus": float("nan")}, symeom.NonFiniteError, "modulus is not finite"),
     ({"thickness": float("inf")}, symeom.NonFiniteError, "thickness is not finite"),
     ({"locations": ((0, 0, 0), (1, float("nan"), 0), (0, 1, 0))}, symeom.NonFiniteError,
-     "location 2 is not finite"),
+     r"location 2\[1\] is not finite"),
     ({"modulus": sp.oo}, symeom.NonFiniteError, "modulus is not finite"),
 ])
 def test_bad_input_names_the_item(cls, kw, error, message):

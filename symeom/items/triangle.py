@@ -58,7 +58,7 @@ import sympy as sp
 
 from ..errors import GeometryError, MaterialError, ModelError
 from ..parameters import to_sympy
-from ._base import body_name
+from ._base import body_name, vector3
 from ._contrib import Elastic, Rows
 from ._geometry import _numeric, perpendicular_basis, skew
 
@@ -78,17 +78,6 @@ def _three(value, item: str, field: str) -> tuple:
         raise ModelError(item, f"{field} must have exactly 3 entries (one per node), "
                                f"got {len(vals)}")
     return vals
-
-
-def _point(value, item: str, k: int) -> sp.Matrix:
-    field = f"location {k + 1}"
-    try:
-        vals = list(value)
-    except TypeError:
-        raise GeometryError(item, f"{field} must be a 3-vector, got {value!r}") from None
-    if len(vals) != 3:
-        raise GeometryError(item, f"{field} must have 3 components, got {len(vals)}")
-    return sp.Matrix([_finite(v, item, field) for v in vals])
 
 
 def _value(expr: sp.Expr) -> float | None:
@@ -197,8 +186,8 @@ class _Triangle:
                     raise ModelError(name, f"nodes {m + 1} and {k + 1} are both on body "
                                            f"'{names[k]}': each node needs its own body")
         set_(self, "bodies", names)
-        pts = tuple(_point(p, name, k) for k, p in enumerate(_three(locations, name,
-                                                                     "locations")))
+        pts = tuple(vector3(p, name, f"location {k + 1}")
+                    for k, p in enumerate(_three(locations, name, "locations")))
         set_(self, "locations", pts)
         E = _finite(modulus, name, "modulus")
         nu = _finite(poisson_ratio, name, "poisson_ratio")

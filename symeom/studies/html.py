@@ -23,6 +23,8 @@ import numpy as np
 import sympy as sp
 from sympy.printing.mathml import mathml
 
+from ..symbolic.equations import decimal
+
 __all__ = [
     "MATH_FONT",
     "HtmlReport",
@@ -118,16 +120,7 @@ def readable(m: sp.Matrix, digits: int = 4) -> sp.Matrix:
     Numbers that read as integers at ``digits`` digits print as integers (``2200 u``,
     ``-2035``; not ``2200.0 u``, ``-2035.0``).
     """
-    def one(e: Any) -> Any:
-        e = sp.N(sp.expand(e), digits)
-        ints = {}
-        for f in e.atoms(sp.Float):
-            shown = float(f"{float(f):.{digits}g}")
-            if shown.is_integer() and abs(shown) < 1e15:
-                ints[f] = sp.Integer(int(shown))
-        return e.xreplace(ints) if ints else e
-
-    return m.applyfunc(one)
+    return decimal(m.applyfunc(sp.expand), digits)
 
 
 def mathml_equation(lhs: str, expr: Any) -> str:

@@ -397,6 +397,38 @@ class Equations:
         )
 
 
+def _tidy(e: sp.Expr, digits: int) -> sp.Expr:
+    """Floats that read as integers at ``digits`` digits as integers (``2200``, not ``2200.0``)."""
+    reps = {}
+    for f in e.atoms(sp.Float):
+        shown = float(f"{float(f):.{digits}g}")
+        if shown.is_integer() and abs(shown) < 1e15:
+            reps[f] = sp.Integer(int(shown))
+    return e.xreplace(reps) if reps else e
+
+
+def decimal(m, digits: int = 6):
+    """A matrix or expression with every number as a decimal of ``digits`` digits.
+
+    Exact integers stay integers; ``pi`` and rationals are evaluated.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> u = sp.Symbol("u")
+    >>> decimal(sp.Rational(8651885830784913, 5000000000000) + 2200 * u)
+    2200*u + 1730.38
+    """
+    def one(e: sp.Expr) -> sp.Expr:
+        if not isinstance(e, sp.Basic) or e.is_Integer:
+            return e
+        return _tidy(sp.N(e, digits), digits)
+
+    if isinstance(m, sp.MatrixBase):
+        return m.applyfunc(one)
+    return one(sp.sympify(m))
+
+
 def _blocks(rows: list[list[sp.Matrix]]) -> sp.Matrix:
     """A block matrix from rows of blocks (``sympy.BlockMatrix`` is far slower to flatten)."""
     return sp.Matrix.vstack(*[sp.Matrix.hstack(*row) for row in rows])
