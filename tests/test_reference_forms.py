@@ -2,7 +2,9 @@
 
 ``tests/reference/forms.json.gz`` holds every model's M, C, K, F, G, R, S and
 output matrices as derived by the implementation tagged ``legacy-core`` (see
-``tests/reference/make_reference.py``).  Entries are compared as rational
+``tests/reference/make_reference.py``), and ``example_forms.json.gz`` those of
+EoM's example suite that the old core could derive
+(``make_example_reference.py``).  Entries are compared as rational
 functions: their difference is evaluated exactly at two random rational points
 of all symbols (Schwartz-Zippel: a non-zero rational function vanishes there
 only by coincidence), or at 50 digits where irrational constants (sqrt, pi)
@@ -20,6 +22,8 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
+import symeom
+
 HERE = Path(__file__).resolve().parent / "reference"
 sys.path.insert(0, str(HERE))
 from make_reference import MATRICES, cases  # noqa: E402
@@ -27,6 +31,25 @@ from make_reference import MATRICES, cases  # noqa: E402
 with gzip.open(HERE / "forms.json.gz", "rt") as fh:
     REFERENCE = json.load(fh)
 BUILDERS = dict(cases())
+
+# EoM's example suite as the old core derived it (make_example_reference.py); the
+# examples it could not derive are recorded with its error and left out here.
+with gzip.open(HERE / "example_forms.json.gz", "rt") as fh:
+    EXAMPLE_REFERENCE = {k: v for k, v in json.load(fh).items() if "error" not in v}
+
+
+def _example(case: str):
+    import importlib
+
+    name, sym, convention = case.split("/")
+    build = getattr(importlib.import_module(f"symeom.models.eom_examples.{name}"), name)
+    return symeom.derive(build() if sym == "default" else build(symbolic="all"),
+                         convention=convention)
+
+
+for _case in EXAMPLE_REFERENCE:
+    BUILDERS[f"eom_examples.{_case}"] = lambda case=_case: _example(case)
+    REFERENCE[f"eom_examples.{_case}"] = EXAMPLE_REFERENCE[_case]
 
 
 def _points(symbols, count=2, seed=20261216):

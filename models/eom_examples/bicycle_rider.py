@@ -20,6 +20,10 @@ from where it meets the ground (the point on the axis does not matter).  The
 axles are hinges about y.  Each contact has a ``rigid_point`` with forces=2
 normal to y (longitudinal rolling and vertical support, without
 ``rolling_axis``, as in the file) and an ``nh_point`` along y (no side slip).
+symeom warns that such a contact is held as a material point of the spinning
+wheel; here that is harmless: it only touches the wheel spin angles, which the
+``speed`` constraint and the rolling contacts fix, and the lean/steer matrices
+equal the benchmark's to 1e-10 (``tests/test_eom_examples_bicycle_rider.py``).
 The ``speed`` rigid point along x at the frame's mass centre removes the
 forward motion.  Input: the steer torque ``$m_{\\delta}$``; outputs the roll
 angle ``$\\phi$`` (about the line frame centre -> 0.2 m behind it, i.e. about
