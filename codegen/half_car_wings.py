@@ -211,6 +211,17 @@ def _block(rows):
     )
 
 
+def _positive_definite(M):
+    """Whether the square matrix ``M`` is symmetric (to rounding) and positive definite."""
+    if np.abs(M - M.T).max() > 1e-9 * np.abs(M).max():
+        return False
+    try:
+        np.linalg.cholesky(M)
+    except np.linalg.LinAlgError:
+        return False
+    return True
+
+
 def _sort_eigenvalues(w):
     """Sort eigenvalues along the last axis: descending ``|s|``, then descending ``Im s``.
 
@@ -690,26 +701,21 @@ class NumericModel(_NumericCore):
     def _state_space_point(self, values):
         """A, B, C, D at a single point with plain 2-D arrays (no batch machinery).
 
-        None where a matrix is not finite or M is not symmetric positive definite: the
+        None where a result is not finite or M is not symmetric positive definite: the
         general path then names the problem.
         """
         with np.errstate(all="ignore"):
             mats = self._select(self._evaluate(values))
-            if not np.isfinite(np.concatenate([m.ravel() for m in mats])).all():
-                return None
             M = mats.M
             nv = M.shape[0]
-            if nv and np.abs(M - M.T).max() > 1e-9 * np.abs(M).max():
-                return None
-            try:
-                if nv:
-                    np.linalg.cholesky(M)
-            except np.linalg.LinAlgError:
+            M_inv = self._constant_mass_inverse(M) if nv else None
+            if nv and M_inv is None and not _positive_definite(M):
                 return None
             R, S, F, G, Ca = mats.R, mats.S, mats.F, mats.G, mats.Ca
             nq, nu = R.shape[0], F.shape[1]
             has_g, has_ca = "G" not in self._zero, "Ca" not in self._zero
-            X = np.linalg.solve(M, np.hstack([mats.K, mats.C, F] + ([G] if has_g else [])))
+            rhs = np.hstack([mats.K, mats.C, F] + ([G] if has_g else []))
+            X = M_inv @ rhs if M_inv is not None else np.linalg.solve(M, rhs)
             MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
             A = np.empty((nq + nv, nq + nv))
             A[:nq, :nq], A[:nq, nq:], A[nq:, :nq], A[nq:, nq:] = R, S, -MK, -MC
@@ -723,7 +729,25 @@ class NumericModel(_NumericCore):
                 D = D + Cv @ MG
             else:
                 B[:nq], B[nq:] = 0.0, MF
-            return StateSpaceMatrices(A, B, np.hstack([Cq, Cv]), D)
+            C_out = np.hstack([Cq, Cv])
+            # every input matrix reaches A, B, C or D, so a non-finite entry shows here
+            if not all(np.isfinite(m).all() for m in (A, B, C_out, D)):
+                return None
+            return StateSpaceMatrices(A, B, C_out, D)
+
+    def _constant_mass_inverse(self, M):
+        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
+
+        None when M depends on parameters (or is not symmetric positive definite).
+        """
+        if self._depends.get("M"):
+            return None
+        M_inv = self.__dict__.get("_mass_inverse")
+        if M_inv is None:
+            if not (np.isfinite(M).all() and _positive_definite(M)):
+                return None
+            M_inv = self._mass_inverse = np.linalg.inv(M)
+        return M_inv
 
     def subsystem(self, inputs=None, outputs=None):
         """The same model with only some inputs and outputs (indices, in the given order).

@@ -62,7 +62,10 @@ def evaluate_transfer(
     """
     A, B, C, D = (np.asarray(X) for X in (A, B, C, D))
     s = np.asarray(s, dtype=complex).ravel()
-    batch = np.broadcast_shapes(A.shape[:-2], B.shape[:-2], C.shape[:-2], D.shape[:-2])
+    if A.ndim == B.ndim == C.ndim == D.ndim == 2:
+        batch: tuple = ()
+    else:
+        batch = np.broadcast_shapes(A.shape[:-2], B.shape[:-2], C.shape[:-2], D.shape[:-2])
     if batch:
         A, B, C, D = (np.broadcast_to(X, batch + X.shape[-2:]) for X in (A, B, C, D))
     n = A.shape[-1]
@@ -91,7 +94,7 @@ def evaluate_transfer(
                 bound = np.sqrt(n) * np.sqrt((np.abs(W) ** 2).sum(axis=(-2, -1)))
             except np.linalg.LinAlgError:
                 W, bound = None, np.inf
-        ok = bool(np.all(bound <= MODAL_COND_MAX))
+        ok = bool((bound <= MODAL_COND_MAX).all()) if batch else bool(bound <= MODAL_COND_MAX)
         if not ok and W is not None:
             cond = np.linalg.cond(V)
             ok = bool(np.all(np.isfinite(cond)) and np.all(cond <= MODAL_COND_MAX))
@@ -101,9 +104,11 @@ def evaluate_transfer(
             p, m = CV.shape[-2], WB.shape[-1]
             # residues R[i, j, k] = CV[i, k] WB[k, j], flattened to (p m, n) for one matmul
             R = (CV[..., :, None, :] * np.swapaxes(WB, -1, -2)[..., None, :, :])
-            H = 1.0 / (s - lam[..., :, None])  # S + (n, nf)
+            H = np.subtract(s, lam[..., :, None])  # S + (n, nf), then 1 / (s - lam) in place
+            np.reciprocal(H, out=H)
             G = (R.reshape(batch + (p * m, n)) @ H).reshape(batch + (p, m, s.size))
-            return G + D[..., None]
+            G += D[..., None]
+            return G
     # batched solve, in chunks of frequencies to bound memory
     out = np.empty(batch + (C.shape[-2], B.shape[-1], s.size), dtype=complex)
     eye = np.eye(n)

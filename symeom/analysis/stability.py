@@ -215,8 +215,10 @@ def critical_speed(
         return finite_eigvals(A), zeros
 
     def f(u: float) -> float:
-        s, zeros = roots(u)
-        return float(_max_real(s, zero_tol, zeros))
+        # a batch of one: the same evaluation path (and rounding) as the grid, so the
+        # bracket the grid found is a bracket here too
+        s, zeros = roots(np.array([u]))
+        return float(_max_real(s, zero_tol, zeros)[0])
 
     grid = np.linspace(low, high, n)
     s_grid, z_grid = roots(grid)

@@ -50,6 +50,7 @@ from .runtime import (
     _block,
     _bshape,
     _fit,
+    _positive_definite,
     _sort_eigenvalues,
 )
 
@@ -69,6 +70,7 @@ _RUNTIME = (
     _bshape,
     _fit,
     _block,
+    _positive_definite,
     _sort_eigenvalues,
     _real_values,
     _mass_problems,
