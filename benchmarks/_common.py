@@ -97,6 +97,7 @@ def side_by_side(
     warmup: bool = True,
     setup: Callable[[], object] | None = None,
     last: dict | None = None,
+    number: int = 1,
 ) -> dict[str, dict]:
     """Time several methods round-robin in one process.
 
@@ -112,6 +113,11 @@ def side_by_side(
         Called (untimed) before every call, e.g. ``sympy.core.cache.clear_cache``.
     last : dict, optional
         Filled with the return value of each method's last call.
+    number : int, default 1
+        Calls per timed sample (the sample is their mean, as ``timeit``'s ``number``).
+        For sub-millisecond methods: a single call right after a slow, allocation-heavy
+        one (python-control's) finds the CPU caches cold and pays a few hundred
+        microseconds that belong to the order of the calls, not to the method.
 
     Returns
     -------
@@ -129,8 +135,9 @@ def side_by_side(
             if setup is not None:
                 setup()
             t0 = time.perf_counter()
-            value = f()
-            times[k].append(time.perf_counter() - t0)
+            for _ in range(number):
+                value = f()
+            times[k].append((time.perf_counter() - t0) / number)
             if last is not None:
                 last[k] = value
             del value

@@ -109,6 +109,7 @@ def measure(name: str, limit_s: float = 120.0) -> dict:
     from symeom.models.eom_examples import EXAMPLES
 
     assert name in EXAMPLES
+    symeom.derive(importlib.import_module("symeom.models.eom_examples.smd").smd())  # warm-up
     module = importlib.import_module(f"symeom.models.eom_examples.{name}")
     build = getattr(module, name)
     out = {"argument": module.ARGUMENT}
@@ -174,7 +175,8 @@ def markdown(res: dict) -> str:
             sym += f" ({s(e['joints_s'])} in joint coordinates)"
         lines.append(f"| `{name}` | {what} | {e['states']} | {arg} | {check} | "
                      f"{s(e['numeric_s'])} / {sym} ({e['symbols']} symbols) |")
-    lines += ["", f"Times: one cold derivation each (`python benchmarks/bench_examples.py`, "
+    lines += ["", f"Times: one derivation each in a fresh process after a warm-up, SymPy cache "
+                  "cleared (`python benchmarks/bench_examples.py`, "
                   f"{res['wall_s']:.0f} s in all), `nproc` = {m['nproc']}, load average "
                   f"{m['load_average']} at the start (shared machine)."]
     return "\n".join(lines)

@@ -43,6 +43,9 @@ import numpy as np
 from _common import HERE, machine_info, side_by_side, write_json
 
 SPEED = 50.0
+# consecutive calls per timed sample (see side_by_side's ``number``)
+FR_CALLS = 20
+TH_CALLS = 3
 
 
 class AtSpeed:
@@ -172,12 +175,14 @@ def run(quick: bool = False, repeats: int = 5) -> dict:
         },
         repeats,
         last=last,
+        number=1 if quick else FR_CALLS,
     )
     ref = last["control"]
     fr_agree = {k: _pairwise_rel(v, ref) for k, v in last.items() if k != "control"}
     med = {k: v["median_s"] for k, v in tf.items()}
     frequency = {
         "frequencies": nf,
+        "calls_per_sample": 1 if quick else FR_CALLS,
         "pairs": f"{len(num.outputs)} outputs x {len(num.inputs)} inputs",
         "timings": tf,
         "ratios": {
@@ -209,6 +214,7 @@ def run(quick: bool = False, repeats: int = 5) -> dict:
         },
         repeats,
         last=last,
+        number=1 if quick else TH_CALLS,
     )
     med = {k: v["median_s"] for k, v in tt.items()}
     time_agree = {
@@ -221,6 +227,7 @@ def run(quick: bool = False, repeats: int = 5) -> dict:
         "samples": int(t.size),
         "duration_s": duration,
         "rate_hz": rate,
+        "calls_per_sample": 1 if quick else TH_CALLS,
         "road": "random_road(5, length=100, shortest_wavelength=0.5, seed=0), front+rear",
         "timings": tt,
         "ratios": {

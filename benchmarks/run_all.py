@@ -334,7 +334,11 @@ def _response_table(resp: dict, s, r, targets: list[str]) -> list[str]:
         "",
         f"Frequency response: {f['frequencies']:,} frequencies, all {f['pairs']} pairs.  Time "
         f"history: {t['duration_s']:g} s at {t['rate_hz']:g} Hz ({t['samples']:,} samples), "
-        f"{t['road']}.  Floors: written in `bench_response.py` from precomputed A, B, C, D.  "
+        f"{t['road']}.  Each timed sample is the mean of "
+        f"{f.get('calls_per_sample', 1)} (frequency) and {t.get('calls_per_sample', 1)} "
+        "(time) consecutive calls: a lone sub-millisecond call right after python-control's "
+        "finds the CPU caches cold.  "
+        "Floors: written in `bench_response.py` from precomputed A, B, C, D.  "
         "Difference = max over output/input pairs (outputs) of max|symeom - control| / "
         "max|control|.",
         "",
