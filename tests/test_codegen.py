@@ -87,7 +87,7 @@ def test_top_level_imports_only_numpy(tmp_path):
             imported |= {a.name.split(".")[0] for a in node.names}
         elif isinstance(node, ast.ImportFrom):
             imported.add(node.module.split(".")[0])
-    assert imported == {"__future__", "typing", "numpy"}
+    assert imported == {"__future__", "math", "typing", "numpy"}  # the standard library and NumPy
     code = (
         "import sys, importlib.util as u\n"
         f"s = u.spec_from_file_location('yaw', {str(path)!r}); m = u.module_from_spec(s)\n"

@@ -132,6 +132,8 @@ def _labels(obj: Any, attr: str, n: int, prefix: str) -> list[str]:
     names = getattr(obj, attr, None)
     if names is None:
         return [f"{prefix}{i}" for i in range(n)]
+    if type(names) is list and len(names) == n and all(type(s) is str for s in names):
+        return list(names)  # symeom's compiled models: already the labels
     names = list(names)
     if len(names) != n:
         return [f"{prefix}{i}" for i in range(n)]

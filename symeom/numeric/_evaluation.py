@@ -8,6 +8,7 @@ module, so it may use only NumPy, ``NamedTuple``, the error classes and
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -171,6 +172,12 @@ class _NumericCore:
                 if k < len(self.parameter_table):
                     missing.append(pname)
                 continue
+            if type(given) is float or type(given) is int:  # the common case, checked cheaply
+                if not math.isfinite(given):
+                    raise self._error(NonFiniteError,
+                                      f"parameter {pname!r} is not finite: {given!r}")
+                (values if k < len(self.parameter_table) else extra).append(np.array(given, float))
+                continue
             value, need = _real_values(given)
             if value is None:
                 label = f"{pname!r} [{unit}]" if unit else repr(pname)
@@ -185,6 +192,8 @@ class _NumericCore:
                 f"no value for parameter(s) {', '.join(repr(m) for m in missing)}, "
                 "which have no default: pass them as keywords",
             )
+        if all(v.ndim == 0 for v in values) and all(v.ndim == 0 for v in extra):
+            return values, ()
         try:
             batch = np.broadcast_shapes(*(v.shape for v in values + extra))
         except ValueError:

@@ -362,7 +362,8 @@ def _source(eqs, *, allow_undeclared: bool, speed: str | None = "u") -> str:
         speed_powers = None
 
     out = ['"""' + _docstring(eqs, table, shapes, powers, speed) + '"""', ""]
-    out += ["from __future__ import annotations", "", "from typing import NamedTuple", ""]
+    out += ["from __future__ import annotations", "", "import math",
+            "from typing import NamedTuple", ""]
     out += ["import numpy as np", ""]
     out.append(f"NAME = {eqs.name!r}")
     out.append("PARAMETERS = (")
