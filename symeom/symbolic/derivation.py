@@ -246,6 +246,8 @@ def _add_elastic(part, pl, vblocks, Mq: Accumulator, Cq: Accumulator, Kq: Accumu
 
 def _tangent_stiffness(asm: Assembly, statics: Statics, Kq: Accumulator) -> None:
     """Add the Hessians that survive the reduction, with the preloads they need."""
+    if statics.unloaded:
+        return
     for placed in asm.constraints + asm.elastic:
         if not statics.survives(placed):
             continue

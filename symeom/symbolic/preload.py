@@ -65,6 +65,14 @@ class Statics:
         self.dropped = {(id(p), r) for p, r in dropped}
 
     # ------------------------------------------------------------ which are needed
+    @cached_property
+    def unloaded(self) -> bool:
+        """No static load and no given item force: every preload is zero (nothing to
+        solve, no tangent stiffness)."""
+        if any(e != 0 for f in self.asm.load_force for e in f):
+            return False
+        return all(v == 0 for pl in self.asm.elastic for v in pl.record.known.values())
+
     def reduced_hessian(self, placed, lam) -> Accumulator:
         """The item's tangent-stiffness blocks for reaction ``lam``, reduced to ``q``."""
         acc = Accumulator((self.part.nq, self.part.nq))
