@@ -135,6 +135,24 @@ def test_symbolic_bicycle_in_joint_coordinates():
     np.testing.assert_allclose(np.sort_complex(nonzero), want, rtol=1e-8)
 
 
+def test_symbolic_bicycle_in_default_coordinates_warns_and_names_joints():
+    """Issue 11: the fully symbolic bicycle in its default coordinates did not finish in
+    10 minutes, silently.  Its constraint map there divides by symbolic lever arms (405
+    operations, against 66 in joint coordinates): derive warns before the slow part and
+    names the joint coordinates.  The numeric bicycle, one with only the speed symbolic,
+    and the symbolic one in joint coordinates do not warn."""
+    from symeom.models.bicycle import bicycle
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", symeom.ModelWarning)
+        with pytest.raises(symeom.ModelWarning, match=r"divides by symbolic lever arms "
+                           r"\(405 operations\).*coordinates='joints' \(steering_head_angle"):
+            symeom.derive(bicycle(symbolic="all"))  # stops at the warning
+        symeom.derive(bicycle())
+        symeom.derive(bicycle(symbolic=("v",)))
+        symeom.derive(bicycle(symbolic="all"), coordinates="joints")
+
+
 # ------------------------------------------------------------------ redundant constraints
 def hung_by_four_links(redundant: str) -> System:
     """A block (mass m, yaw inertia I) hung at (0, 0, 0) by four vertical links of length

@@ -74,8 +74,10 @@ def derive(
         ``coordinates=["bob_pitch"]`` or ``"joints"`` for the angle (any
         independent choice gives the same dynamics, and the choice never
         depends on which parameters are symbols).  Joint coordinates also keep
-        symbolic results short: a fully symbolic bicycle's A has 64 k
-        operations in the default coordinates, 8 k in ``"joints"``.
+        symbolic results short: a fully symbolic bicycle takes minutes in the
+        default coordinates and 1.4 s in ``"joints"`` (A of 5.4 k operations); a
+        nonholonomic model whose default constraint map divides by symbolic lever
+        arms gets a :class:`~symeom.errors.ModelWarning` that says so.
     speeds : list, optional
         Independent speeds of a nonholonomic system (names ``<coordinate>_dot``
         or combinations of them); default chosen as for ``coordinates``.
@@ -102,6 +104,8 @@ def derive(
     t0 = time.perf_counter()
     asm = assemble(system)
     part, dropped = partition(asm, _preference(asm), coordinates)
+    if coordinates is None and asm.nonholonomic:
+        _warn_if_long_map(system, asm, part)
     q_names = part.names
     nq = part.nq
 
@@ -242,6 +246,29 @@ def _add_elastic(part, pl, vblocks, Mq: Accumulator, Cq: Accumulator, Kq: Accumu
     if has[2]:
         Mq.add(cols, cols, f.matrix(Ht * Mi * H))
     return ReducedRows(cols, f.matrix(H))
+
+
+def _warn_if_long_map(system: System, asm: Assembly, part, limit: int = 100) -> None:
+    """Warn when the default coordinates make the dependent coordinates follow through
+    divisions by symbolic expressions in a map of more than ``limit`` operations (a
+    fully symbolic bicycle: 405, minutes to reduce; a truck-trailer's hitch: 5), and
+    name the joint coordinates if their map is shorter."""
+    entries = [e for m in part.maps for e in m.mat if e != 0]
+    if not any(sp.fraction(e)[1].free_symbols for e in entries):
+        return
+    ops = sum(sp.count_ops(e) for e in entries)
+    if ops <= limit:
+        return
+    joints, _ = partition(asm, _preference(asm), "joints")
+    joint_ops = sum(sp.count_ops(e) for m in joints.maps for e in m.mat if e != 0)
+    hint = (f"coordinates='joints' ({', '.join(joints.names)}; a map of {joint_ops} "
+            "operations) keeps it short" if joint_ops < ops else
+            "choose coordinates= whose constraint map is short")
+    warnings.warn(
+        f"{system.name}: in the default coordinates ({', '.join(part.names)}) the "
+        f"constraint map divides by symbolic lever arms ({ops} operations), so the "
+        f"nonholonomic reduction is slow (seconds to minutes) and its result long; {hint}",
+        ModelWarning, stacklevel=3)
 
 
 def _tangent_stiffness(asm: Assembly, statics: Statics, Kq: Accumulator) -> None:
