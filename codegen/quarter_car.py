@@ -274,10 +274,14 @@ class _NumericCore:
                     missing.append(pname)
                 continue
             if type(given) is float or type(given) is int:  # the common case, checked cheaply
-                if not math.isfinite(given):
+                try:
+                    number = float(given)
+                except OverflowError:  # an int beyond the float range
+                    number = math.inf
+                if not math.isfinite(number):
                     raise self._error(NonFiniteError,
                                       f"parameter {pname!r} is not finite: {given!r}")
-                (values if k < len(self.parameter_table) else extra).append(np.array(given, float))
+                (values if k < len(self.parameter_table) else extra).append(np.array(number))
                 continue
             value, need = _real_values(given)
             if value is None:
