@@ -86,6 +86,13 @@ def test_non_numbers_are_refused(qc_module, value):
         qc_module[1].matrices(ks=value)
 
 
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), 10**400, np.float64("nan")])
+def test_non_finite_scalars_are_refused(qc_module, value):
+    """Plain floats and ints take a fast path; beyond the float range is not finite."""
+    with pytest.raises(NonFiniteError, match=r"parameter 'ks' is not finite"):
+        qc_module[1].matrices(ks=value)
+
+
 def test_runtime_keyword_does_not_shadow_a_parameter_named_chunk(tmp_path):
     """A spring stiffness called ``chunk``: ``eigenvalues(chunk=8)`` is that stiffness,
     ``s = +-j sqrt(8 / 2) = +-2j`` (before: the runtime option, and the default 8 N/m)."""
