@@ -75,7 +75,7 @@ def derive(
         independent choice gives the same dynamics, and the choice never
         depends on which parameters are symbols).  Joint coordinates also keep
         symbolic results short: a fully symbolic bicycle takes minutes in the
-        default coordinates and 1.4 s in ``"joints"`` (A of 5.4 k operations); a
+        default coordinates and 1.6 s in ``"joints"`` (A of 8.3 k operations); a
         nonholonomic model whose default constraint map divides by symbolic lever
         arms gets a :class:`~symeom.errors.ModelWarning` that says so.
     speeds : list, optional
