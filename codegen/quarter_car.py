@@ -164,6 +164,8 @@ def _fit(b, batch):
 
 def _block(rows):
     """Assemble a block matrix from rows of ``(..., r, c)`` blocks with broadcasting."""
+    if all(b.ndim == 2 for row in rows for b in row):  # one point: nothing to broadcast
+        return np.concatenate([np.concatenate(row, axis=1) for row in rows], axis=0)
     batch = np.broadcast_shapes(*(b.shape[:-2] for row in rows for b in row))
     return np.concatenate(
         [np.concatenate([_fit(b, batch) for b in row], axis=-1) for row in rows], axis=-2
@@ -190,6 +192,15 @@ def _sort_eigenvalues(w):
     w = np.asarray(w, dtype=complex)
     order = np.lexsort((-w.imag, -np.abs(w)), axis=-1)
     return np.take_along_axis(w, order, axis=-1)
+
+
+def _split_columns(X, widths):
+    """``X (..., n, sum(widths))`` cut into column blocks of the given widths."""
+    out, start = [], 0
+    for w in widths:
+        out.append(X[..., start : start + w])
+        start += w
+    return out
 
 
 def _real_values(given):
@@ -476,11 +487,7 @@ class _NumericCore:
             singular = True
         if singular:
             raise self._error(SingularMassError, self._singular_message(M, values))
-        out, start = [], 0
-        for w in widths:
-            out.append(X[..., start : start + w])
-            start += w
-        return out
+        return _split_columns(X, widths)
 
     def _singular_message(self, M, values):
         with np.errstate(all="ignore"):
@@ -615,14 +622,23 @@ class NumericModel(_NumericCore):
 
     def _state_space(self, mats, values, full=True):
         """A (and B, C, D when ``full``) at the batch shape of their dependencies."""
-        has_g = "G" not in self._zero
-        has_ca = "Ca" not in self._zero
+        sol = self._solve_mass(mats, values, self._mass_rhs(mats, full))
+        return self._assemble(mats, sol, full)
+
+    def _mass_rhs(self, mats, full=True):
+        """The right-hand sides ``[K, C, F, G]`` that ``M`` is solved with (F and G
+        only when ``full``; G only when it is not zero)."""
         rhs = [mats.K, mats.C]
         if full:
             rhs.append(mats.F)
-            if has_g:
+            if "G" not in self._zero:
                 rhs.append(mats.G)
-        sol = self._solve_mass(mats, values, rhs)
+        return rhs
+
+    def _assemble(self, mats, sol, full=True):
+        """A (and B, C, D when ``full``) from ``sol = M^-1 [K, C, F, G]``."""
+        has_g = "G" not in self._zero
+        has_ca = "Ca" not in self._zero
         MK, MC = sol[0], sol[1]
         A = _block([[mats.R, mats.S], [-MK, -MC]])
         if not full:
@@ -682,29 +698,14 @@ class NumericModel(_NumericCore):
             M_inv = self._constant_mass_inverse(M) if nv else None
             if nv and M_inv is None and not _positive_definite(M):
                 return None
-            R, S, F, G, Ca = mats.R, mats.S, mats.F, mats.G, mats.Ca
-            nq, nu = R.shape[0], F.shape[1]
-            has_g, has_ca = "G" not in self._zero, "Ca" not in self._zero
-            rhs = np.hstack([mats.K, mats.C, F] + ([G] if has_g else []))
-            X = M_inv @ rhs if M_inv is not None else np.linalg.solve(M, rhs)
-            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
-            A = np.empty((nq + nv, nq + nv))
-            A[:nq, :nq], A[:nq, nq:], A[nq:, :nq], A[nq:, nq:] = R, S, -MK, -MC
-            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
-            if has_ca:
-                Cq, Cv, D = Cq - Ca @ MK, Cv - Ca @ MC, D + Ca @ MF
-            B = np.empty((nq + nv, nu))
-            if has_g:
-                MG = X[:, nq + nv + nu :]
-                B[:nq], B[nq:] = S @ MG, MF - MC @ MG
-                D = D + Cv @ MG
-            else:
-                B[:nq], B[nq:] = 0.0, MF
-            C_out = np.hstack([Cq, Cv])
+            rhs = self._mass_rhs(mats)
+            stacked = np.hstack(rhs)
+            X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
+            A, B, C, D = self._assemble(mats, _split_columns(X, [r.shape[1] for r in rhs]))
             # every input matrix reaches A, B, C or D, so a non-finite entry shows here
-            if not all(np.isfinite(m).all() for m in (A, B, C_out, D)):
+            if not all(np.isfinite(m).all() for m in (A, B, C, D)):
                 return None
-            return StateSpaceMatrices(A, B, C_out, D)
+            return StateSpaceMatrices(A, B, C, D)
 
     def _constant_mass_inverse(self, M):
         """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.

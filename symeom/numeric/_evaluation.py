@@ -73,10 +73,21 @@ def _fit(b, batch):
 
 def _block(rows):
     """Assemble a block matrix from rows of ``(..., r, c)`` blocks with broadcasting."""
+    if all(b.ndim == 2 for row in rows for b in row):  # one point: nothing to broadcast
+        return np.concatenate([np.concatenate(row, axis=1) for row in rows], axis=0)
     batch = np.broadcast_shapes(*(b.shape[:-2] for row in rows for b in row))
     return np.concatenate(
         [np.concatenate([_fit(b, batch) for b in row], axis=-1) for row in rows], axis=-2
     )
+
+
+def _split_columns(X, widths):
+    """``X (..., n, sum(widths))`` cut into column blocks of the given widths."""
+    out, start = [], 0
+    for w in widths:
+        out.append(X[..., start : start + w])
+        start += w
+    return out
 
 
 def _sort_eigenvalues(w):
@@ -375,11 +386,7 @@ class _NumericCore:
             singular = True
         if singular:
             raise self._error(SingularMassError, self._singular_message(M, values))
-        out, start = [], 0
-        for w in widths:
-            out.append(X[..., start : start + w])
-            start += w
-        return out
+        return _split_columns(X, widths)
 
     def _singular_message(self, M, values):
         with np.errstate(all="ignore"):

@@ -52,6 +52,7 @@ from .runtime import (
     _fit,
     _positive_definite,
     _sort_eigenvalues,
+    _split_columns,
 )
 
 __all__ = ["module_source", "write_module"]
@@ -72,6 +73,7 @@ _RUNTIME = (
     _block,
     _positive_definite,
     _sort_eigenvalues,
+    _split_columns,
     _real_values,
     _mass_problems,
     _NumericCore,

@@ -43,11 +43,11 @@ from ._evaluation import (
     _fit,
     _NumericCore,
     _sort_eigenvalues,
+    _split_columns,
 )
 
 __all__ = ["MATRIX_NAMES", "Matrices", "NumericModel", "StateSpaceMatrices", "_RESERVED",
            "_block", "_bshape", "_fit", "_sort_eigenvalues"]
-
 
 
 def _positive_definite(M):
@@ -183,14 +183,23 @@ class NumericModel(_NumericCore):
 
     def _state_space(self, mats, values, full=True):
         """A (and B, C, D when ``full``) at the batch shape of their dependencies."""
-        has_g = "G" not in self._zero
-        has_ca = "Ca" not in self._zero
+        sol = self._solve_mass(mats, values, self._mass_rhs(mats, full))
+        return self._assemble(mats, sol, full)
+
+    def _mass_rhs(self, mats, full=True):
+        """The right-hand sides ``[K, C, F, G]`` that ``M`` is solved with (F and G
+        only when ``full``; G only when it is not zero)."""
         rhs = [mats.K, mats.C]
         if full:
             rhs.append(mats.F)
-            if has_g:
+            if "G" not in self._zero:
                 rhs.append(mats.G)
-        sol = self._solve_mass(mats, values, rhs)
+        return rhs
+
+    def _assemble(self, mats, sol, full=True):
+        """A (and B, C, D when ``full``) from ``sol = M^-1 [K, C, F, G]``."""
+        has_g = "G" not in self._zero
+        has_ca = "Ca" not in self._zero
         MK, MC = sol[0], sol[1]
         A = _block([[mats.R, mats.S], [-MK, -MC]])
         if not full:
@@ -250,29 +259,14 @@ class NumericModel(_NumericCore):
             M_inv = self._constant_mass_inverse(M) if nv else None
             if nv and M_inv is None and not _positive_definite(M):
                 return None
-            R, S, F, G, Ca = mats.R, mats.S, mats.F, mats.G, mats.Ca
-            nq, nu = R.shape[0], F.shape[1]
-            has_g, has_ca = "G" not in self._zero, "Ca" not in self._zero
-            rhs = np.hstack([mats.K, mats.C, F] + ([G] if has_g else []))
-            X = M_inv @ rhs if M_inv is not None else np.linalg.solve(M, rhs)
-            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
-            A = np.empty((nq + nv, nq + nv))
-            A[:nq, :nq], A[:nq, nq:], A[nq:, :nq], A[nq:, nq:] = R, S, -MK, -MC
-            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
-            if has_ca:
-                Cq, Cv, D = Cq - Ca @ MK, Cv - Ca @ MC, D + Ca @ MF
-            B = np.empty((nq + nv, nu))
-            if has_g:
-                MG = X[:, nq + nv + nu :]
-                B[:nq], B[nq:] = S @ MG, MF - MC @ MG
-                D = D + Cv @ MG
-            else:
-                B[:nq], B[nq:] = 0.0, MF
-            C_out = np.hstack([Cq, Cv])
+            rhs = self._mass_rhs(mats)
+            stacked = np.hstack(rhs)
+            X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
+            A, B, C, D = self._assemble(mats, _split_columns(X, [r.shape[1] for r in rhs]))
             # every input matrix reaches A, B, C or D, so a non-finite entry shows here
-            if not all(np.isfinite(m).all() for m in (A, B, C_out, D)):
+            if not all(np.isfinite(m).all() for m in (A, B, C, D)):
                 return None
-            return StateSpaceMatrices(A, B, C_out, D)
+            return StateSpaceMatrices(A, B, C, D)
 
     def _constant_mass_inverse(self, M):
         """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
