@@ -297,17 +297,15 @@ class _NumericCore:
                     number = float(given)
                 except OverflowError:  # an int beyond the float range
                     number = math.inf
-                if not math.isfinite(number):
-                    raise self._error(NonFiniteError,
-                                      f"parameter {pname!r} is not finite: {given!r}")
-                (values if k < len(self.parameter_table) else extra).append(np.array(number))
-                continue
-            value, need = _real_values(given)
-            if value is None:
-                label = f"{pname!r} [{unit}]" if unit else repr(pname)
-                raise self._error(ParameterError, f"parameter {label} must be {need}, "
-                                                  f"got {given!r}")
-            if not np.isfinite(value).all():
+                value, finite = np.array(number), math.isfinite(number)
+            else:
+                value, need = _real_values(given)
+                if value is None:
+                    label = f"{pname!r} [{unit}]" if unit else repr(pname)
+                    raise self._error(ParameterError, f"parameter {label} must be {need}, "
+                                                      f"got {given!r}")
+                finite = np.isfinite(value).all()
+            if not finite:
                 raise self._error(NonFiniteError, f"parameter {pname!r} is not finite: {given!r}")
             (values if k < len(self.parameter_table) else extra).append(value)
         if missing:
