@@ -139,36 +139,13 @@ def derive(
         Cq_out = product(Cq_out, quasi.P)
     else:
         check_mass(Mq, q_names, body_of, massless)
-
-    if quasi is not None:
-        pass  # massless coordinates reduced above (not combined with nonholonomic ones)
-    elif asm.nonholonomic:
-        nh = [part.rows(c.blocks, c.nrows) for c in asm.nonholonomic]
-        A_nh = sp.Matrix.vstack(*[r.dense(nq) for r in nh])
-        B_nh = sp.Matrix.vstack(*[part.rows(velocity_rows(asm, c, convention), c.nrows).dense(nq)
-                                  for c in asm.nonholonomic])
-        owners, r = [], 0
-        for c in asm.nonholonomic:
-            owners.append((c, r, c.nrows))
-            r += c.nrows
-        A_nh, B_nh = _independent_nonholonomic(system, A_nh, B_nh, owners)
-        qdot = [f"{q}_dot" for q in q_names]
-        S, v_names = partition_dense(A_nh, qdot, list(range(nq)), speeds, what="speed")
-        # small dense algebra over the q, all in one field (converted once)
-        f = Field(_nh_solve_map(A_nh, qdot, v_names), B_nh, Mq, Cq, Kq, Fq, Gq, S)
-        X, Bn, Md, Cd, Kd, Fd, Gd, Sd = f.dms
-        Rd = -(X * Bn)
-        St = Sd.transpose()
-        MR_C = Md * Rd + Cd
-        R, M = f.matrix(Rd), f.matrix(St * Md * Sd)
-        C, K = f.matrix(St * MR_C * Sd), f.matrix(St * (MR_C * Rd + Kd))
-        F, G = f.matrix(St * Fd), f.matrix(St * Gd)
-    else:
-        S, R = sp.eye(nq), sp.zeros(nq, nq)
-        v_names = [f"{q}_dot" for q in q_names]
-        M, C, K, F, G = Mq, Cq, Kq, Fq, Gq
-
-    if quasi is None:
+        if asm.nonholonomic:
+            R, S, v_names, M, C, K, F, G = _nonholonomic(system, asm, part, q_names, speeds,
+                                                         convention, Mq, Cq, Kq, Fq, Gq)
+        else:
+            S, R = sp.eye(nq), sp.zeros(nq, nq)
+            v_names = [f"{q}_dot" for q in q_names]
+            M, C, K, F, G = Mq, Cq, Kq, Fq, Gq
         Cq_out, Cv_out, Ca_out, D_out = _outputs(asm, part, R, S, convention)
 
     eqs = Equations(
@@ -191,6 +168,33 @@ def derive(
     eqs._statics = statics
     eqs.derivation_seconds = time.perf_counter() - t0
     return eqs
+
+
+def _nonholonomic(system, asm, part, q_names, speeds, convention, Mq, Cq, Kq, Fq, Gq):
+    """Independent speeds ``v`` (``q' = R q + S v``) and the equations in them:
+    ``R, S, v_names, M, C, K, F, G``."""
+    nq = part.nq
+    nh = [part.rows(c.blocks, c.nrows) for c in asm.nonholonomic]
+    A_nh = sp.Matrix.vstack(*[r.dense(nq) for r in nh])
+    B_nh = sp.Matrix.vstack(*[part.rows(velocity_rows(asm, c, convention), c.nrows).dense(nq)
+                              for c in asm.nonholonomic])
+    owners, r = [], 0
+    for c in asm.nonholonomic:
+        owners.append((c, r, c.nrows))
+        r += c.nrows
+    A_nh, B_nh = _independent_nonholonomic(system, A_nh, B_nh, owners)
+    qdot = [f"{q}_dot" for q in q_names]
+    S, v_names = partition_dense(A_nh, qdot, list(range(nq)), speeds, what="speed")
+    # small dense algebra over the q, all in one field (converted once)
+    f = Field(_nh_solve_map(A_nh, qdot, v_names), B_nh, Mq, Cq, Kq, Fq, Gq, S)
+    X, Bn, Md, Cd, Kd, Fd, Gd, Sd = f.dms
+    Rd = -(X * Bn)
+    St = Sd.transpose()
+    MR_C = Md * Rd + Cd
+    R, M = f.matrix(Rd), f.matrix(St * Md * Sd)
+    C, K = f.matrix(St * MR_C * Sd), f.matrix(St * (MR_C * Rd + Kd))
+    F, G = f.matrix(St * Fd), f.matrix(St * Gd)
+    return R, S, v_names, M, C, K, F, G
 
 
 def _add_body(T, mass, mom, V, Mq: Accumulator, Cq: Accumulator, Kq: Accumulator) -> None:
