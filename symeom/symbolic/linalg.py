@@ -24,7 +24,8 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.matrices import DomainMatrix
 
 __all__ = [
-    "Field", "cancel_matrix", "congruence", "field_of", "product", "solve_blockwise",
+    "Field", "UnionFind", "cancel_matrix", "congruence", "field_of", "product",
+    "solve_blockwise",
     "solve_exact",
 ]
 
@@ -157,27 +158,43 @@ def congruence(T: sp.Matrix, X: sp.Matrix, T2: sp.Matrix | None = None) -> sp.Ma
     return product(T.T, X, T2)
 
 
+class UnionFind:
+    """Union-find over ``0 .. n-1``; each class is represented by its smallest member."""
+
+    def __init__(self, n: int):
+        self.parent = list(range(n))
+
+    def find(self, i: int) -> int:
+        while self.parent[i] != i:
+            self.parent[i] = self.parent[self.parent[i]]
+            i = self.parent[i]
+        return i
+
+    def join(self, items) -> None:
+        """Put all of ``items`` in one class."""
+        items = list(items)
+        for a in items[1:]:
+            ra, rb = self.find(items[0]), self.find(a)
+            if ra != rb:
+                self.parent[max(ra, rb)] = min(ra, rb)
+
+    def classes(self) -> dict[int, list[int]]:
+        """Representative -> members (ascending), in ascending order of representatives."""
+        out: dict[int, list[int]] = {}
+        for i in range(len(self.parent)):
+            out.setdefault(self.find(i), []).append(i)
+        return out
+
+
 def diagonal_blocks(M: sp.Matrix) -> list[list[int]]:
     """Index sets of the diagonal blocks of ``M``: connected groups of its non-zero pattern."""
     n = M.rows
-    parent = list(range(n))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
+    groups = UnionFind(n)
     for i in range(n):
         for j in range(n):
             if i != j and (M[i, j] != 0 or M[j, i] != 0):
-                a, b = find(i), find(j)
-                if a != b:
-                    parent[max(a, b)] = min(a, b)
-    groups: dict[int, list[int]] = {}
-    for i in range(n):
-        groups.setdefault(find(i), []).append(i)
-    return [groups[k] for k in sorted(groups)]
+                groups.join((i, j))
+    return list(groups.classes().values())
 
 
 def solve_blockwise(M: sp.Matrix, B: sp.Matrix) -> sp.Matrix:

@@ -37,7 +37,7 @@ from ..errors import (
 from .assembly import signal_name
 from .blocks import ReducedRows, matmul
 from .generic import GenericMatrix
-from .linalg import solve_exact
+from .linalg import UnionFind, solve_exact
 
 CoordinateSpec = str | tuple[str, dict]
 
@@ -102,26 +102,6 @@ class Partition:
             sp.zeros(0, self.nq)
 
 
-class _Groups:
-    """Union-find over body indices."""
-
-    def __init__(self, n: int):
-        self.parent = list(range(n))
-
-    def find(self, i: int) -> int:
-        while self.parent[i] != i:
-            self.parent[i] = self.parent[self.parent[i]]
-            i = self.parent[i]
-        return i
-
-    def join(self, items) -> None:
-        items = list(items)
-        for a in items[1:]:
-            ra, rb = self.find(items[0]), self.find(a)
-            if ra != rb:
-                self.parent[max(ra, rb)] = min(ra, rb)
-
-
 def partition(asm, preference: list[int], chosen: Sequence[CoordinateSpec] | None = None,
               ) -> tuple[Partition, list]:
     """Independent coordinates and, per body, the map from them to its coordinates.
@@ -152,7 +132,7 @@ def partition(asm, preference: list[int], chosen: Sequence[CoordinateSpec] | Non
         if chosen != "joints":
             raise ModelError(None, f"coordinates must be a list or 'joints', got {chosen!r}")
         chosen = joint_coordinates(asm, preference)
-    groups = _Groups(n)
+    groups = UnionFind(n)
     for con in asm.constraints:
         groups.join(con.blocks)
     specs = None
@@ -160,9 +140,7 @@ def partition(asm, preference: list[int], chosen: Sequence[CoordinateSpec] | Non
         specs = [(spec, _spec_coords(spec, names, "coordinate")) for spec in chosen]
         for _, coords in specs:
             groups.join({c // 6 for c in coords})
-    members: dict[int, list[int]] = {}
-    for b in range(n):
-        members.setdefault(groups.find(b), []).append(b)
+    members = groups.classes()
     rows_of: dict[int, list] = {g: [] for g in members}
     for con in asm.constraints:
         if con.blocks:
@@ -294,12 +272,10 @@ def joint_coordinates(asm, preference: list[int]) -> list[CoordinateSpec]:
     # then the bodies' rotations, then their translations (each in the default order)
     candidates += [(names[c], {c: sp.Integer(1)}) for c in preference if c % 6 >= 3]
     candidates += [(names[c], {c: sp.Integer(1)}) for c in preference if c % 6 < 3]
-    groups = _Groups(asm.nbodies)
+    groups = UnionFind(asm.nbodies)
     for con in asm.constraints:
         groups.join(con.blocks)
-    members: dict[int, list[int]] = {}
-    for b in range(asm.nbodies):
-        members.setdefault(groups.find(b), []).append(b)
+    members = groups.classes()
     chosen: list[tuple[int, CoordinateSpec]] = []
     for g, bodies in members.items():
         cons = [c for c in asm.constraints if c.blocks and groups.find(next(iter(c.blocks))) == g]
