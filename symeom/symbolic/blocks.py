@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .fractions import FactoredField, Unsupported, is_reduced
 from .linalg import field_of, product
 
 __all__ = ["Accumulator", "ReducedRows", "canonical", "canonical_sum", "padded_maps"]
@@ -118,6 +119,11 @@ def canonical_sum(terms: list) -> sp.Expr:
     """:func:`canonical` of a sum, added up in the rational-function field of its own atoms."""
     if all(t.is_Rational for t in terms):
         return sp.Add(*terms)
+    try:  # factored denominators: no gcd per addition (see .fractions)
+        f = FactoredField(terms)
+        return f.to_expr(f.sum([f.convert(t) for t in terms]))
+    except Unsupported:
+        pass
     K, elems, back = field_of(terms)
     total = K.zero
     for e in elems:
@@ -130,6 +136,6 @@ def canonical(e: sp.Expr) -> sp.Expr:
     """A canonical compact form of one entry: a reduced fraction of expanded polynomials
     in the entry's own symbols and function atoms (``sin(lam)``, ``sqrt(2)``); exact
     numbers stay as they are."""
-    if e.is_Rational:
+    if e.is_Rational or is_reduced(e):
         return e
     return canonical_sum([e])

@@ -43,6 +43,22 @@ def generic_point(symbols: Iterable[sp.Symbol], seed: int = 20190101) -> dict:
     return out
 
 
+def _floats_of(vals: list) -> list[float]:
+    """The values as floats (30 digits, then rounded), each distinct irrational one
+    evaluated once (a constraint Jacobian repeats a few hinge-axis radicals)."""
+    seen: dict = {}
+    out = []
+    for v in vals:
+        if v.is_Rational:
+            out.append(float(v))
+            continue
+        x = seen.get(v)
+        if x is None:
+            x = seen[v] = complex(sp.N(v, 30)).real
+        out.append(x)
+    return out
+
+
 class GenericMatrix:
     """A matrix evaluated at a generic point, exactly where possible.
 
@@ -65,7 +81,7 @@ class GenericMatrix:
             self.numeric = None
         else:
             self.exact = None
-            a = np.array([complex(sp.N(v, 30)).real for v in vals], dtype=float)
+            a = np.array(_floats_of(vals), dtype=float)
             self.numeric = a.reshape(m.shape) if m.rows and m.cols else np.zeros(m.shape)
 
     # ------------------------------------------------------------ helpers

@@ -26,10 +26,12 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.domains.domain import Domain
 from sympy.polys.matrices import DomainMatrix
 
+from .fractions import FactoredField, FracMatrix, Unsupported, generators
+
 __all__ = [
     "Field", "UnionFind", "field_of", "product",
     "solve_blockwise",
-    "solve_exact",
+    "solve_exact", "solve_sparse",
 ]
 
 
@@ -41,23 +43,7 @@ def field_of(exprs: list, field: bool | None = None) -> tuple:
     included); other non-polynomial atoms (``sin(lam)``, ``Abs(h)``, ``x**y``,
     ``pi``) are generators.
     """
-    gens: dict = {}
-    subs: dict = {}
-    for e in exprs:
-        if e.is_Rational or e.is_Symbol:
-            continue
-        for pw in e.atoms(sp.Pow):
-            if pw.exp.is_Integer or pw in subs:
-                continue
-            if pw.exp.is_Rational:
-                root = pw.base ** sp.Rational(1, pw.exp.q)
-                g = gens.setdefault(root, sp.Dummy(f"g{len(gens)}"))
-                subs[pw] = g ** pw.exp.p
-            else:
-                subs[pw] = gens.setdefault(pw, sp.Dummy(f"g{len(gens)}"))
-        for f in e.atoms(sp.Function, sp.NumberSymbol):
-            if f not in subs:
-                subs[f] = gens.setdefault(f, sp.Dummy(f"g{len(gens)}"))
+    subs, back = generators(exprs)
     if subs:
         exprs = [e.xreplace(subs) for e in exprs]
     # by default a polynomial ring where no entry has a symbolic denominator (products
@@ -67,7 +53,6 @@ def field_of(exprs: list, field: bool | None = None) -> tuple:
     K, elems = construct_domain(exprs, field=field)
     if not field and not K.is_Ring:
         K, elems = construct_domain(exprs, field=True)
-    back = {d: a for a, d in gens.items()}
     return K, elems, back
 
 
@@ -114,10 +99,19 @@ class Field:
             self.dms = [DomainMatrix.from_Matrix(m).convert_to(sp.QQ).to_sparse()
                         if m.rows and m.cols else DomainMatrix.zeros(m.shape, sp.QQ)
                         for m in mats]
-        else:
-            self.K, self.dms, self.back = _domain_matrices(list(mats))
+            return
+        self.K = None
+        try:  # factored denominators: products with no gcd (see .fractions)
+            self.fractions = FactoredField(e for m in mats for e in m)
+            self.dms = [FracMatrix.from_matrix(self.fractions, m) for m in mats]
+            return
+        except Unsupported:
+            pass
+        self.K, self.dms, self.back = _domain_matrices(list(mats))
 
-    def matrix(self, dm: DomainMatrix) -> sp.Matrix:
+    def matrix(self, dm: DomainMatrix | FracMatrix) -> sp.Matrix:
+        if isinstance(dm, FracMatrix):
+            return dm.to_Matrix()
         return _to_Matrix(dm, self.K, self.back)
 
 
@@ -137,6 +131,46 @@ def solve_exact(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
     return _to_Matrix(dA.lu_solve(dB), K, back)
 
 
+def solve_sparse(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
+    """Solve ``A X = B`` exactly, one independent block of ``A`` at a time.
+
+    The rows and columns of a sparse ``A`` (a constraint Jacobian: each body's
+    rows touch few others) fall apart into blocks coupled by no entry (connected
+    parts of its row-column graph); a non-singular ``A`` has square blocks, each
+    solved on its own (dense elimination over a block's own small field, and
+    only for the columns of ``B`` that its rows touch), so a full car's four
+    corners cost four small solves instead of one large one.  Same result as
+    :func:`solve_exact`.
+
+    Raises
+    ------
+    ZeroDivisionError
+        If A is singular.
+    """
+    m, n = A.shape
+    if m != n:
+        raise ValueError("solve_sparse needs a square matrix")
+    X = sp.zeros(n, B.cols)
+    if not (n and B.cols):
+        return X
+    parts = UnionFind(m + n)
+    for (i, j) in A.todok():
+        parts.join((i, m + j))
+    for members in parts.classes().values():
+        rows = [k for k in members if k < m]
+        cols = [k - m for k in members if k >= m]
+        if len(rows) != len(cols):
+            raise ZeroDivisionError("matrix is singular")
+        rhs_cols = sorted({j for i in rows for j in range(B.cols) if B[i, j] != 0})
+        if not rhs_cols:
+            continue
+        X_b = solve_exact(A.extract(rows, cols), B.extract(rows, rhs_cols))
+        for a, i in enumerate(cols):
+            for b, j in enumerate(rhs_cols):
+                X[i, j] = X_b[a, b]
+    return X
+
+
 def product(*mats: sp.Matrix) -> sp.Matrix:
     """Exact product of a chain of matrices, computed sparsely.
 
@@ -153,11 +187,11 @@ def product(*mats: sp.Matrix) -> sp.Matrix:
         for m in mats[1:]:
             out = out * DomainMatrix.from_Matrix(m).convert_to(sp.QQ).to_sparse()
         return out.to_Matrix()
-    K, dms, back = _domain_matrices(list(mats))
-    out = dms[0]
-    for d in dms[1:]:
+    f = Field(*mats)
+    out = f.dms[0]
+    for d in f.dms[1:]:
         out = out * d
-    return _to_Matrix(out, K, back)
+    return f.matrix(out)
 
 
 class UnionFind:

@@ -41,7 +41,7 @@ from ..items.api import Constraint
 from .assembly import Assembly, Placed, signal_name
 from .blocks import ReducedRows
 from .generic import GenericMatrix
-from .linalg import UnionFind, product, solve_exact
+from .linalg import UnionFind, product, solve_exact, solve_sparse
 
 CoordinateSpec = str | tuple[str, dict]
 
@@ -342,7 +342,7 @@ def _partition_T(J: sp.Matrix, ind: list[int], dep: list[int], n: int) -> sp.Mat
         T[j, k] = 1
     if dep:
         rows = list(range(J.rows))
-        X = solve_exact(J.extract(rows, dep), -J.extract(rows, ind))
+        X = solve_sparse(J.extract(rows, dep), -J.extract(rows, ind))
         for r, j in enumerate(dep):
             T[j, :] = X[r, :]
     return T
