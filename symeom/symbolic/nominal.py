@@ -33,6 +33,7 @@ import sympy as sp
 from ..errors import ContradictoryConstraintError
 from ..items import GROUND
 from .assembly import Assembly
+from .blocks import canonical_sum
 
 __all__ = ["check_nominal_motion", "follows_constraints", "nominal_motion_error"]
 
@@ -51,6 +52,11 @@ def _is_zero(terms: list[sp.Expr]) -> bool:
     if not total.free_symbols:
         scale = sum(abs(float(t)) for t in terms)
         return abs(float(total)) <= 1e-12 * scale
+    try:  # an exact rational-function zero first (cheap); simplify only when that fails
+        if canonical_sum(terms) == 0:
+            return True
+    except (sp.polys.polyerrors.BasePolynomialError, TypeError, ValueError):
+        pass
     if sp.simplify(total) == 0:
         return True
     exact = sp.nsimplify(total, rational=True)  # decimals written for exact values
