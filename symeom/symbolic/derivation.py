@@ -89,8 +89,9 @@ def derive(
         ``coordinates=["bob_pitch"]`` or ``"joints"`` for the angle (any
         independent choice gives the same dynamics, and the choice never
         depends on which parameters are symbols).  Joint coordinates also keep
-        symbolic results short: a fully symbolic bicycle takes minutes in the
-        default coordinates and 1.6 s in ``"joints"`` (A of 8.3 k operations); a
+        symbolic results short: a fully symbolic bicycle takes about 15 s in the
+        default coordinates (a loaded 2-core machine) and 1.6 s in ``"joints"`` (A of
+        8.3 k operations); a
         nonholonomic model whose default constraint map divides by symbolic lever
         arms gets a :class:`~symeom.errors.ModelWarning` that says so.
     speeds : list, optional
@@ -301,7 +302,7 @@ def _add_elastic(part: Partition, pl: Placed[Elastic], vblocks: BodyBlocks,
 def _warn_if_long_map(system: System, asm: Assembly, part: Partition, limit: int = 100) -> None:
     """Warn when the default coordinates make the dependent coordinates follow through
     divisions by symbolic expressions in a map of more than ``limit`` operations (a
-    fully symbolic bicycle: 405, minutes to reduce; a truck-trailer's hitch: 5), and
+    fully symbolic bicycle: 405, seconds to reduce; a truck-trailer's hitch: 5), and
     name the joint coordinates if their map is shorter."""
     entries = [e for m in part.maps for e in m.mat if e != 0]
     if not any(sp.fraction(e)[1].free_symbols for e in entries):
@@ -317,7 +318,7 @@ def _warn_if_long_map(system: System, asm: Assembly, part: Partition, limit: int
     warnings.warn(
         f"{system.name}: in the default coordinates ({', '.join(part.names)}) the "
         f"constraint map divides by symbolic lever arms ({ops} operations), so the "
-        f"nonholonomic reduction is slow (seconds to minutes) and its result long; {hint}",
+        f"nonholonomic reduction is slow (seconds) and its result long; {hint}",
         ModelWarning, stacklevel=3)
 
 
