@@ -84,6 +84,11 @@ _DEPENDS = (('M', ('m', 'I')), ('C', ('a', 'b', 'cf', 'cr')), ('K', ('u', 'a', '
 _ZERO = ('R', 'Cv', 'Ca', 'D')
 _SPEED_POWERS = (('M', (0,)), ('C', (0,)), ('K', (0, 1)), ('F', (0,)), ('G', (0,)), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
+_CONDITIONS = (
+    ('chassis', 'mass', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('m',)),
+    ('chassis', 'moment of inertia Iyy', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('I',)),
+    ('chassis', 'inertia', 'triangle', None, 'InertiaError', '', ('I',)),
+)
 
 
 class ModelError(ValueError):
@@ -119,6 +124,10 @@ class SingularMassError(ModelError):
 
 class InertiaError(ModelError):
     """Negative mass, or an inertia matrix that is not positive (semi-)definite."""
+
+
+class MaterialError(ModelError):
+    """A material property outside its physical range (e.g. a non-positive modulus)."""
 
 
 class ModelWarning(UserWarning):
@@ -350,6 +359,81 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return code, low
 
 
+def _condition_error(name: str) -> type[ModelError]:
+    """The error class an item raises for a value outside its condition, by name."""
+    return {"InertiaError": InertiaError, "MaterialError": MaterialError}.get(name, ModelError)
+
+
+def _inertia_checks(values: tuple, kind: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per point: not positive semi-definite, triangle inequality violated, and the sorted
+    principal moments, of ``kind`` "triangle" (three principal moments) or "inertia"
+    (``Ixx, Iyy, Izz, Ixy, Iyz, Izx``)."""
+    parts = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in values))
+    if kind == "triangle":
+        ev = np.sort(np.stack(parts, axis=-1), axis=-1)
+        indefinite = np.zeros(ev.shape[:-1], bool)
+    else:
+        ixx, iyy, izz, ixy, iyz, izx = parts
+        J = np.stack([ixx, -ixy, -izx, -ixy, iyy, -iyz, -izx, -iyz, izz], axis=-1)
+        J = np.where(np.isfinite(J), J, 0.0).reshape(ixx.shape + (3, 3))
+        ev = np.linalg.eigvalsh(J)
+        indefinite = ev[..., 0] < -1e-9 * np.maximum(np.abs(ev).max(axis=-1), 1e-300)
+    triangle = (ev[..., 0] > 0) & (ev[..., 2] > (ev[..., 0] + ev[..., 1]) * (1 + 1e-9))
+    return indefinite, triangle & ~indefinite, ev
+
+
+def _condition_problems(model: Any, values: list[np.ndarray], batch: tuple[int, ...],
+                        offset: int = 0) -> tuple[list[np.ndarray], list]:
+    """The items' conditions on the symbolic fields of ``model``'s equations (a thickness
+    positive, a Poisson ratio in range, an inertia matrix positive semi-definite).
+
+    Returns the masks of the points that violate one and the problems, as
+    :meth:`_checked` collects them; at a single point (``batch == ()``) the first
+    violation raises the item's error, naming the item, the field and the value.
+    """
+    kernel = model._condition_kernel
+    if not model._conditions or kernel is None:
+        return [], []
+    with np.errstate(all="ignore"):
+        results = kernel(*values)
+    masks, problems, k = [], [], 0
+    for item, field, kind, bounds, error, requirement, names in model._conditions:
+        n = {"range": 1, "triangle": 3}.get(kind, 6)
+        vals, k = results[k : k + n], k + n
+        if kind == "range":
+            v = np.asarray(vals[0], dtype=float)
+            lower, lower_strict, upper, upper_strict = bounds
+            with np.errstate(invalid="ignore"):
+                bad = np.zeros(v.shape, bool)
+                if lower is not None:
+                    bad = bad | ((v <= lower) if lower_strict else (v < lower))
+                if upper is not None:
+                    bad = bad | ((v >= upper) if upper_strict else (v > upper))
+        else:
+            indefinite, triangle, ev = _inertia_checks(vals, kind)
+            bad = indefinite | triangle
+        if not bad.any():
+            continue
+        texts = []
+        for index in np.argwhere(bad)[:3]:
+            index = tuple(index)
+            if kind == "range":
+                what = f"{field} {requirement}, got {float(v[index]):.6g}"
+            else:
+                moments = ", ".join(f"{e:.6g}" for e in ev[index])
+                what = (f"inertia matrix is not positive semi-definite (eigenvalues "
+                        f"{moments})" if indefinite[index] else
+                        f"principal moments of inertia {moments} violate the triangle "
+                        "inequality: no body has them")
+            at = model._point(values, names, bad.shape, index, offset)
+            if not batch:
+                raise _condition_error(error)(item, f"{what} (model {model.name!r}, at {at})")
+            texts.append((_condition_error(error), f"item {item!r}: {what} at {at}"))
+        masks.append(bad)
+        problems.append((texts, int(bad.sum()) * int(np.prod(batch) // max(bad.size, 1))))
+    return masks, problems
+
+
 class _NumericCore:
     """Evaluation and checks behind :class:`NumericModel` (parameters, kernels, bad points)."""
 
@@ -367,6 +451,8 @@ class _NumericCore:
     _speed_powers: dict[str, tuple[int, ...]] | None
     _rows: list[int] | None
     _cols: list[int] | None
+    _conditions: tuple
+    _condition_kernel: Callable[..., tuple] | None
 
     def _error(self, cls: type[ModelError], problem: str) -> ModelError:
         """An exception ``cls`` whose message starts with the model name."""
@@ -501,6 +587,11 @@ class _NumericCore:
                 d[n] = d[n][..., rows, :]
         return Matrices(**d)
 
+    def _condition_problems(self, values: list[np.ndarray], batch: tuple[int, ...],
+                            offset: int = 0) -> tuple[list[np.ndarray], list]:
+        """The items' conditions on their symbolic fields (:func:`_condition_problems`)."""
+        return _condition_problems(self, values, batch, offset)
+
     def _checked(self, values: list[np.ndarray], batch: tuple[int, ...], needs: Iterable[str],
                  offset: int = 0, solve: bool = True
                  ) -> tuple[Matrices, np.ndarray | None, list]:
@@ -511,8 +602,9 @@ class _NumericCore:
         problems found, ``(error class, [descriptions of up to 3 points], count)``.  At a
         single point (``batch == ()``) the first problem is raised instead.
         """
+        masks, problems = self._condition_problems(values, batch, offset)
         mats = self._select(self._evaluate(values))
-        problems, masks, fixed = [], [], {}
+        fixed = {}
         for name in needs:
             m = getattr(mats, name)
             if name == "M":
@@ -648,7 +740,9 @@ class ModelSpec(NamedTuple):
     ``depends``, the parameters each matrix depends on; ``zero``, the matrices that
     are identically zero; ``kernel(*values)``, the matrices at one point; ``speed``,
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
-    ``unused``, names accepted without effect.
+    ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
+    kind, bounds, error, requirement, parameter names)`` of what the items require of
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
     """
 
     name: str
@@ -664,13 +758,16 @@ class ModelSpec(NamedTuple):
     speed_powers: dict | None = None
     speed_kernel: Callable[..., tuple[list[np.ndarray], ...]] | None = None
     unused: tuple = ()
+    conditions: tuple = ()
+    condition_kernel: Callable[..., tuple] | None = None
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
         """The spec of a generated module's (or compiled source's) global names."""
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
-                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"])
+                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
 
 
 class NumericModel(_NumericCore):
@@ -723,7 +820,9 @@ class NumericModel(_NumericCore):
 
     def __init__(self, spec: ModelSpec):
         (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused) = spec
+         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
+        self._conditions = tuple(conditions)
+        self._condition_kernel = condition_kernel
         self.name = name
         self.parameter_table = tuple(tuple(p) for p in parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
@@ -853,6 +952,7 @@ class NumericModel(_NumericCore):
         None where a result is not finite or M is not symmetric positive definite: the
         general path then names the problem.
         """
+        self._condition_problems(values, ())  # a violated condition raises here
         with np.errstate(all="ignore"):
             mats = self._select(self._evaluate(values))
             M = mats.M
@@ -1108,6 +1208,11 @@ def _speed_kernel(a, b, m, I, kf, kr, cf, cr, g):
     _Cq_p0[..., 0, 0] = 1
     _Cq_p0[..., 1, 1] = 1
     return ((_M_p0,), (_C_p0,), (_K_p0, _K_p1), (_F_p0,), (_G_p0,), (), (_S_p0,), (_Cq_p0,), (), (), ())
+
+
+def _condition_kernel(u, a, b, m, I, kf, kr, cf, cr, g):
+    """The values the items' conditions bound (see ``_CONDITIONS``)."""
+    return (m, I, 0, I, 0,)
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

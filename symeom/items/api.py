@@ -32,9 +32,9 @@ from ..errors import ModelError, UnknownBodyError
 from ._geometry import skew
 
 __all__ = [
-    "GROUND", "Block", "BodyState", "Constraint", "Context", "Contribution", "Elastic",
+    "GROUND", "Block", "BodyState", "Condition", "Constraint", "Context", "Contribution", "Elastic",
     "Inertia", "Input", "Item", "Joint", "LagStates", "Named", "Output", "Rows", "SignalNaming",
-    "StaticLoad", "point_rows",
+    "StaticLoad", "point_rows", "requirement_text",
 ]
 
 GROUND = "ground"
@@ -57,6 +57,39 @@ class SignalNaming(NamedTuple):
     plural: str
     becomes: str
     suffix: str
+
+
+class Condition(NamedTuple):
+    """What a symbolic field value must satisfy, checked when numbers are put in.
+
+    ``kind`` is ``"range"`` (one value within ``bounds = (lower, lower_strict, upper,
+    upper_strict)``, None for unbounded), ``"triangle"`` (three nonzero principal
+    moments, each at most the sum of the other two) or ``"inertia"`` (the six
+    values ``Ixx, Iyy, Izz, Ixy, Iyz, Izx`` form a positive semi-definite inertia
+    matrix whose principal moments satisfy the triangle inequality).  ``error``
+    names the :mod:`symeom.errors` class raised, the one the item raises for a
+    number at construction.
+    """
+
+    item: str
+    field: str
+    kind: str
+    values: tuple
+    bounds: tuple | None
+    error: str
+
+
+def requirement_text(bounds: tuple) -> str:
+    """The words of a range ``(lower, lower_strict, upper, upper_strict)`` (None: unbounded):
+    ``"must be positive"``, ``"must not be negative"``, ``"must lie in (-1, 0.5]"``."""
+    lower, lower_strict, upper, upper_strict = bounds
+    if upper is None and lower == 0:
+        return "must be positive" if lower_strict else "must not be negative"
+    left = "(" if lower_strict else "["
+    right = ")" if upper_strict else "]"
+    low = "-inf" if lower is None else f"{lower:g}"
+    high = "inf" if upper is None else f"{upper:g}"
+    return f"must lie in {left}{low}, {high}{right}"
 
 
 class Item(ABC):
@@ -89,6 +122,26 @@ class Item(ABC):
 
     def check(self) -> None:  # noqa: B027 (a hook: most items need no check)
         """Checks across fields, run after the converters (none by default)."""
+
+    def conditions(self) -> list[Condition]:
+        """The requirements (``requires=`` of the fields) that symbolic values leave open.
+
+        A number was checked at construction; a value holding symbols gives a
+        ``"range"`` :class:`Condition` (one per symbolic component of a vector
+        field, named ``field[k]``), checked when a compiled model or generated
+        module is evaluated and when :meth:`Equations.subs` puts numbers in.
+        """
+        out = []
+        for f in fields(self):  # type: ignore[arg-type]
+            req = f.metadata.get("requires")
+            value = getattr(self, f.name)
+            if req is None or value is None:
+                continue
+            parts = ([(f.name, value)] if not isinstance(value, sp.MatrixBase) else
+                     [(f"{f.name}[{k}]", v) for k, v in enumerate(value)])
+            out += [Condition(self.name, label, "range", (v,), req.bounds, req.error)
+                    for label, v in parts if getattr(v, "free_symbols", None)]
+        return out
 
     @abstractmethod
     def contributions(self, ctx: Context) -> list[Contribution]:

@@ -10,7 +10,17 @@ from ..errors import GeometryError, InertiaError
 from ._base import nonnegative
 from ._geometry import skew, unit_between
 from .api import Context, Contribution, Elastic, Item, Rows
-from .fields import argument, body_pair, location_pair, option, scalar, scalar_pair, text, vector3
+from .fields import (
+    NONNEGATIVE,
+    argument,
+    body_pair,
+    location_pair,
+    option,
+    scalar,
+    scalar_pair,
+    text,
+    vector3,
+)
 
 
 @dataclass(frozen=True)
@@ -36,7 +46,8 @@ class Beam(Item):
     locations: tuple[sp.Matrix, sp.Matrix] = argument(location_pair)
     stiffness: tuple = argument(scalar_pair)
     perp: sp.Matrix = argument(vector3)
-    mass_per_length: sp.Expr = option(scalar, default=0)
+    mass_per_length: sp.Expr = option(scalar, default=0,
+                                      requires=NONNEGATIVE.with_error("InertiaError"))
 
     def check(self) -> None:
         """A mass per length that is not negative."""

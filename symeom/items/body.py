@@ -11,8 +11,8 @@ import sympy as sp
 from ..errors import InertiaError, ModelError
 from ._base import nonnegative
 from ._geometry import skew
-from .api import Context, Contribution, Inertia, Item, SignalNaming
-from .fields import argument, option, scalar, text, vector3
+from .api import Condition, Context, Contribution, Inertia, Item, SignalNaming
+from .fields import NONNEGATIVE, argument, option, scalar, text, vector3
 
 
 @dataclass(frozen=True)
@@ -52,7 +52,7 @@ class Body(Item):
     signal_naming = SignalNaming("bodies", "coordinate names", "_x ...")
 
     name: str = argument(text)
-    mass: sp.Expr = option(scalar, default=0)
+    mass: sp.Expr = option(scalar, default=0, requires=NONNEGATIVE.with_error("InertiaError"))
     inertia: sp.Matrix = option(vector3, default=(0, 0, 0))
     products: sp.Matrix = option(vector3, default=(0, 0, 0))
     location: sp.Matrix = option(vector3, default=(0, 0, 0))
@@ -110,6 +110,25 @@ class Body(Item):
                 f"triangle inequality ({ev[2]:.6g} > {ev[0]:.6g} + {ev[1]:.6g}): no body has "
                 "them (check the units and the order Ixx, Iyy, Izz)",
             )
+
+    def conditions(self) -> list[Condition]:
+        """The mass not negative; with symbolic moments or products, the inertia matrix
+        positive semi-definite with principal moments that satisfy the triangle inequality
+        (the checks :meth:`check` makes of numbers), to be checked at evaluation."""
+        out = super().conditions()
+        if not self.inertia_matrix.free_symbols:
+            return out
+        moments = tuple(self.inertia)
+        if any(p != 0 for p in self.products):
+            out.append(Condition(self.name, "inertia", "inertia",
+                                 moments + tuple(self.products), None, "InertiaError"))
+            return out
+        for axis, m in zip("xyz", moments, strict=True):
+            if m.free_symbols:
+                out.append(Condition(self.name, f"moment of inertia I{axis}{axis}", "range",
+                                     (m,), NONNEGATIVE.bounds, "InertiaError"))
+        out.append(Condition(self.name, "inertia", "triangle", moments, None, "InertiaError"))
+        return out
 
     def _triangle_symbolic(self) -> None:
         """The triangle inequality where the symbols' assumptions decide it."""

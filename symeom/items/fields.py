@@ -30,30 +30,89 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import sympy as sp
 
 from ..errors import ModelError
 from ._base import body_name, check_count, flag, pair, scalar, vector3
+from .api import requirement_text
 
 __all__ = [
-    "argument", "body_pair", "body_ref", "count", "flag", "location_pair", "nonnegative_scalar",
-    "option", "optional", "scalar", "scalar_pair", "text", "vector3",
+    "NONNEGATIVE", "POSITIVE", "Requirement", "argument", "body_pair", "body_ref", "count",
+    "flag", "location_pair", "nonnegative_scalar", "option", "optional", "scalar",
+    "scalar_pair", "text", "vector3",
 ]
 
 #: ``convert(value, item name, field name) -> converted value``.
 Converter = Callable[[Any, str, str], Any]
 
 
-def argument(convert: Converter | None = None, *, default: Any = dataclasses.MISSING) -> Any:
-    """A positional field (without default, unless given), converted by ``convert``."""
-    return dataclasses.field(default=default, metadata={"convert": convert})
+@dataclass(frozen=True)
+class Requirement:
+    """The range a numeric field must lie in, for every value its symbols may take.
+
+    A number is checked by the field's converter at construction; a value
+    holding symbols is carried as a :class:`~symeom.items.api.Condition` through
+    :class:`~symeom.symbolic.equations.Equations` into compiled models and
+    generated modules, which refuse parameter values that violate it (naming
+    the item, the field and the value), with the same ``error`` class.
+
+    Attributes
+    ----------
+    lower, upper : float or None
+        Bounds (None: unbounded).
+    lower_strict, upper_strict : bool
+        Whether the bound itself is excluded.
+    error : str
+        Name of the :mod:`symeom.errors` class raised (``"MaterialError"`` ...).
+    """
+
+    lower: float | None = None
+    lower_strict: bool = False
+    upper: float | None = None
+    upper_strict: bool = False
+    error: str = "ModelError"
+
+    def with_error(self, error: str) -> Requirement:
+        """The same range, refused with another error class."""
+        return dataclasses.replace(self, error=error)
+
+    @property
+    def bounds(self) -> tuple[float | None, bool, float | None, bool]:
+        """``(lower, lower_strict, upper, upper_strict)``."""
+        return (self.lower, self.lower_strict, self.upper, self.upper_strict)
+
+    def text(self) -> str:
+        """``"must be positive"``, ``"must not be negative"``, ``"must lie in (-1, 0.5]"``."""
+        return requirement_text(self.bounds)
 
 
-def option(convert: Converter | None = None, *, default: Any) -> Any:
-    """A keyword-only field with a default, converted by ``convert`` (the default too)."""
-    return dataclasses.field(default=default, kw_only=True, metadata={"convert": convert})
+#: A value above zero (a thickness, a modulus, a length).
+POSITIVE = Requirement(lower=0.0, lower_strict=True)
+#: A value not below zero (a mass, a moment of inertia, a density).
+NONNEGATIVE = Requirement(lower=0.0)
+
+
+def argument(convert: Converter | None = None, *, default: Any = dataclasses.MISSING,
+             requires: Requirement | None = None) -> Any:
+    """A positional field (without default, unless given), converted by ``convert``.
+
+    ``requires``: the range its value must lie in; a number is checked by
+    ``convert`` (or the item's ``check``), a symbolic value at evaluation (see
+    :class:`Requirement`).  For a 3-vector field it holds for each component.
+    """
+    return dataclasses.field(default=default, metadata={"convert": convert,
+                                                        "requires": requires})
+
+
+def option(convert: Converter | None = None, *, default: Any,
+           requires: Requirement | None = None) -> Any:
+    """A keyword-only field with a default, converted by ``convert`` (the default too);
+    ``requires`` as for :func:`argument`."""
+    return dataclasses.field(default=default, kw_only=True,
+                             metadata={"convert": convert, "requires": requires})
 
 
 def optional(convert: Converter) -> Converter:

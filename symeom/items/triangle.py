@@ -62,7 +62,7 @@ from ..errors import GeometryError, MaterialError, ModelError
 from ._base import body_name, scalar, vector3
 from ._geometry import numeric_value, perpendicular_basis, skew
 from .api import Context, Contribution, Elastic, Item, Rows
-from .fields import argument, text
+from .fields import POSITIVE, Requirement, argument, text
 
 
 def _three(value: Any, item: str, field: str) -> tuple:
@@ -106,6 +106,10 @@ def _positive(value: Any, item: str, field: str) -> sp.Expr:
     if (num is not None and num <= 0) or v.is_positive is False:
         raise MaterialError(item, f"{field} must be positive, got {v}")
     return v
+
+
+#: Poisson's ratio of an isotropic material in plane stress: (-1, 0.5].
+POISSON_RATIO = Requirement(lower=-1.0, lower_strict=True, upper=0.5, error="MaterialError")
 
 
 def _poisson(value: Any, item: str, field: str) -> sp.Expr:
@@ -204,9 +208,9 @@ class _Triangle(Item):
     name: str = argument(text)
     bodies: tuple[str, str, str] = argument(_three_bodies)
     locations: tuple[sp.Matrix, sp.Matrix, sp.Matrix] = argument(_three_locations)
-    modulus: sp.Expr = argument(_positive)
-    poisson_ratio: sp.Expr = argument(_poisson)
-    thickness: sp.Expr = argument(_positive)
+    modulus: sp.Expr = argument(_positive, requires=POSITIVE.with_error("MaterialError"))
+    poisson_ratio: sp.Expr = argument(_poisson, requires=POISSON_RATIO)
+    thickness: sp.Expr = argument(_positive, requires=POSITIVE.with_error("MaterialError"))
     if TYPE_CHECKING:  # set by check(), not a field
         _geometry: _Frame = field(init=False)
 

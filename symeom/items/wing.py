@@ -41,7 +41,7 @@ from .api import (
     StaticLoad,
     point_rows,
 )
-from .fields import argument, body_ref, option, optional, text
+from .fields import NONNEGATIVE, POSITIVE, argument, body_ref, option, optional, text
 from .unsteady import IndicialFunction, unsteady_parts
 
 DERIVATIVE_NAMES = (
@@ -149,10 +149,10 @@ class Wing(Item):
     name: str = argument(text)
     body: str = argument(body_ref)
     location: sp.Matrix = argument(vector3)
-    span: sp.Expr = argument(_positive_length)
-    chord: sp.Expr = argument(_positive_length)
+    span: sp.Expr = argument(_positive_length, requires=POSITIVE)
+    chord: sp.Expr = argument(_positive_length, requires=POSITIVE)
     derivatives: dict = option(_derivatives, default=None)
-    rho: sp.Expr = option(_density, default=1.23)
+    rho: sp.Expr = option(_density, default=1.23, requires=NONNEGATIVE)
     airspeed: sp.Expr | None = option(optional(scalar), default=None)
     static: dict | None = option(_static, default=None)
     unsteady: IndicialFunction | None = option(_unsteady, default=None)

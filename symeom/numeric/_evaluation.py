@@ -22,6 +22,7 @@ from ..errors import (
     ParameterError,
     SingularMassError,
 )
+from ._condition_checks import _condition_problems
 
 #: The matrices of the structured form, in the order of :class:`Matrices`.
 MATRIX_NAMES = ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
@@ -151,7 +152,6 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return code, low
 
 
-
 class _NumericCore:
     """Evaluation and checks behind :class:`NumericModel` (parameters, kernels, bad points)."""
 
@@ -169,6 +169,8 @@ class _NumericCore:
     _speed_powers: dict[str, tuple[int, ...]] | None
     _rows: list[int] | None
     _cols: list[int] | None
+    _conditions: tuple
+    _condition_kernel: Callable[..., tuple] | None
 
     def _error(self, cls: type[ModelError], problem: str) -> ModelError:
         """An exception ``cls`` whose message starts with the model name."""
@@ -303,6 +305,11 @@ class _NumericCore:
                 d[n] = d[n][..., rows, :]
         return Matrices(**d)
 
+    def _condition_problems(self, values: list[np.ndarray], batch: tuple[int, ...],
+                            offset: int = 0) -> tuple[list[np.ndarray], list]:
+        """The items' conditions on their symbolic fields (:func:`_condition_problems`)."""
+        return _condition_problems(self, values, batch, offset)
+
     def _checked(self, values: list[np.ndarray], batch: tuple[int, ...], needs: Iterable[str],
                  offset: int = 0, solve: bool = True
                  ) -> tuple[Matrices, np.ndarray | None, list]:
@@ -313,8 +320,9 @@ class _NumericCore:
         problems found, ``(error class, [descriptions of up to 3 points], count)``.  At a
         single point (``batch == ()``) the first problem is raised instead.
         """
+        masks, problems = self._condition_problems(values, batch, offset)
         mats = self._select(self._evaluate(values))
-        problems, masks, fixed = [], [], {}
+        fixed = {}
         for name in needs:
             m = getattr(mats, name)
             if name == "M":

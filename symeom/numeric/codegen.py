@@ -43,6 +43,8 @@ from ..errors import ParameterError
 from ..parameters import item_symbols
 from ..symbolic.equations import Equations
 from ..symbolic.speed import speed_polynomial
+from ._condition_checks import _condition_error, _condition_problems, _inertia_checks
+from ._condition_source import condition_source
 from ._evaluation import (
     _RESERVED,
     _block,
@@ -73,6 +75,7 @@ _RUNTIME = (
     _errors.NonFiniteError,
     _errors.SingularMassError,
     _errors.InertiaError,
+    _errors.MaterialError,
     _errors.ModelWarning,
     _errors.BadPointsWarning,
     Matrices,
@@ -88,6 +91,9 @@ _RUNTIME = (
     _split_columns,
     _real_values,
     _mass_problems,
+    _condition_error,
+    _inertia_checks,
+    _condition_problems,
     _NumericCore,
     ModelSpec,
     NumericModel,
@@ -401,13 +407,15 @@ def _source(eqs: Equations, *, allow_undeclared: bool, speed: str | None = "u") 
     out.append(f"_ZERO = {tuple(zero)!r}")
     out.append(f"_SPEED_POWERS = {speed_powers!r}")
     out.append(f"_UNUSED = {tuple(dropped_symbols(eqs, table))!r}")
-    out += ["", ""]
+    conditions, ckernel = condition_source(eqs, table, printer)
+    out += [*conditions, "", ""]
     out.append(_runtime_source().rstrip())
     out += ["", ""]
     out += kernel
     out += ["", ""]
     out += skernel
     out += ["", ""]
+    out += [*ckernel, "", ""]
     out.append(_API)
     text = "\n".join(out).rstrip() + "\n"
     compile(text, "<symeom generated>", "exec")  # fail here, not at import, on a bug

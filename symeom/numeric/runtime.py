@@ -20,6 +20,10 @@ What is checked
   need all of them, a :meth:`NumericModel.subsystem` only its own rows and
   columns.  The mass matrix must be finite, positive semi-definite (a negative
   mass gives an :class:`~symeom.errors.InertiaError`) and regular.
+* What the items require of their symbolic fields (a thickness positive, a
+  Poisson ratio in range, an inertia matrix positive semi-definite: the
+  ``conditions`` of the equations) is checked before every result, with the
+  item's own error class naming the item, the field and the value.
 * At a single point a failed check raises, naming the matrix and the
   parameter values.  In a batch the bad points are NaN in every result and one
   :class:`~symeom.errors.BadPointsWarning` names them; the other points are
@@ -62,7 +66,9 @@ class ModelSpec(NamedTuple):
     ``depends``, the parameters each matrix depends on; ``zero``, the matrices that
     are identically zero; ``kernel(*values)``, the matrices at one point; ``speed``,
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
-    ``unused``, names accepted without effect.
+    ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
+    kind, bounds, error, requirement, parameter names)`` of what the items require of
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
     """
 
     name: str
@@ -78,13 +84,16 @@ class ModelSpec(NamedTuple):
     speed_powers: dict | None = None
     speed_kernel: Callable[..., tuple[list[np.ndarray], ...]] | None = None
     unused: tuple = ()
+    conditions: tuple = ()
+    condition_kernel: Callable[..., tuple] | None = None
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
         """The spec of a generated module's (or compiled source's) global names."""
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
-                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"])
+                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
 
 
 def _positive_definite(M: np.ndarray) -> bool:
@@ -147,7 +156,9 @@ class NumericModel(_NumericCore):
 
     def __init__(self, spec: ModelSpec):
         (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused) = spec
+         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
+        self._conditions = tuple(conditions)
+        self._condition_kernel = condition_kernel
         self.name = name
         self.parameter_table = tuple(tuple(p) for p in parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
@@ -277,6 +288,7 @@ class NumericModel(_NumericCore):
         None where a result is not finite or M is not symmetric positive definite: the
         general path then names the problem.
         """
+        self._condition_problems(values, ())  # a violated condition raises here
         with np.errstate(all="ignore"):
             mats = self._select(self._evaluate(values))
             M = mats.M

@@ -37,6 +37,7 @@ from .assembly import (
     velocity_rows,
 )
 from .blocks import Accumulator, ReducedRows, canonical, padded_maps
+from .conditions import collect
 from .equations import Equations
 from .generic import GenericMatrix
 from .lag import append_lag_states, lag_force_columns, lag_set
@@ -191,6 +192,7 @@ def derive(
         speed=_speed_symbol(asm),
         system=system,
         statics=statics,
+        conditions=collect(system.items),
         derivation_seconds=time.perf_counter() - t0,
     )
 

@@ -24,6 +24,7 @@ import sympy as sp
 
 from ..parameters import Parameter
 from .blocks import canonical
+from .conditions import substituted
 from .linalg import diagonal_blocks, solve_exact
 from .preload import Statics, item_preloads, statics_of
 
@@ -112,6 +113,12 @@ class Equations:
         The replacements :meth:`subs` applied since the derivation, in order;
         :attr:`preloads` applies them too, so every derived quantity of a
         substituted copy agrees with its matrices.
+    conditions : tuple of Condition
+        What the items require of their symbolic fields (a thickness ``t`` positive,
+        a Poisson ratio in ``(-1, 0.5]``, an inertia matrix positive semi-definite;
+        :class:`~symeom.items.api.Condition`): :meth:`subs` refuses numbers that
+        violate them, and compiled models and generated modules refuse such
+        parameter values, naming the item, the field and the value.
     """
 
     name: str
@@ -140,6 +147,7 @@ class Equations:
     system: System | None = field(default=None, repr=False, compare=False)
     statics: Statics | None = field(default=None, repr=False, compare=False)
     substitutions: tuple[dict, ...] = field(default=(), repr=False, compare=False)
+    conditions: tuple = field(default=(), repr=False, compare=False)
 
     @cached_property
     def preloads(self) -> dict[str, sp.Matrix]:
@@ -319,6 +327,10 @@ class Equations:
             not a real number or expression (a string, say).
         NonFiniteError
             For NaN or infinity.
+        ModelError
+            (the item's own subclass: ``MaterialError``, ``InertiaError`` ...) for a
+            value that violates one of the items' :attr:`conditions`, such as a
+            negative thickness, naming the item and the field.
         """
         from ..errors import ParameterError
         from ..parameters import item_symbols, to_sympy
@@ -345,10 +357,11 @@ class Equations:
             raise ParameterError(
                 None, f"model {self.name!r}: subs: unknown symbol(s) {', '.join(sorted(unknown))};"
                       f" the model's symbols are {', '.join(sorted(own)) or '(none)'}")
+        conditions = substituted(self.conditions, rep)
         new = {n: m.xreplace(rep) for n, m in self.matrices().items()}
         names = {s.name for s in rep}
         kept = [p for p in self.parameters if p.name not in names]
-        return replace(self, **new, parameters=kept,
+        return replace(self, **new, parameters=kept, conditions=conditions,
                        substitutions=(*self.substitutions, rep))
 
     def defaults(self) -> dict[sp.Symbol, float | None]:
