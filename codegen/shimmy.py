@@ -380,6 +380,55 @@ def _inertia_checks(values: tuple, kind: str) -> tuple[np.ndarray, np.ndarray, n
     return indefinite, triangle & ~indefinite, ev
 
 
+def _eigenvalues3(a: float, b: float, c: float, d: float, e: float, f: float
+                  ) -> tuple[float, float, float]:
+    """Ascending eigenvalues of the symmetric ``[[a, d, f], [d, b, e], [f, e, c]]`` in closed
+    form (the trigonometric solution of the characteristic cubic; O. K. Smith, 1961)."""
+    off = d * d + e * e + f * f
+    if off == 0:
+        lo, mid, hi = sorted((a, b, c))
+        return lo, mid, hi
+    q = (a + b + c) / 3
+    p = math.sqrt(((a - q) ** 2 + (b - q) ** 2 + (c - q) ** 2 + 2 * off) / 6)
+    if p == 0:
+        return q, q, q
+    a, b, c = (a - q) / p, (b - q) / p, (c - q) / p
+    d, e, f = d / p, e / p, f / p
+    r = (a * (b * c - e * e) - d * (d * c - e * f) + f * (d * e - b * f)) / 2
+    phi = math.acos(min(1.0, max(-1.0, r))) / 3
+    hi = q + 2 * p * math.cos(phi)
+    lo = q + 2 * p * math.cos(phi + 2 * math.pi / 3)
+    return lo, 3 * q - hi - lo, hi
+
+
+def _all_hold(conditions: tuple, results: tuple) -> bool:
+    """Whether every condition holds at a single point (plain floats: a few microseconds;
+    NaN counts as holding, as in the batch check, and is refused where it is computed)."""
+    k = 0
+    for _, _, kind, bounds, *_ in conditions:
+        if kind == "range":
+            v = float(results[k])
+            k += 1
+            lower, lower_strict, upper, upper_strict = bounds
+            if lower is not None and (v <= lower if lower_strict else v < lower):
+                return False
+            if upper is not None and (v >= upper if upper_strict else v > upper):
+                return False
+            continue
+        if kind == "triangle":
+            lo, mid, hi = sorted(float(x) for x in results[k : k + 3])
+            k += 3
+        else:
+            ixx, iyy, izz, ixy, iyz, izx = (float(x) for x in results[k : k + 6])
+            k += 6
+            lo, mid, hi = _eigenvalues3(ixx, iyy, izz, -ixy, -iyz, -izx)
+            if lo < -1e-9 * max(abs(lo), abs(hi), 1e-300):
+                return False
+        if lo > 0 and hi > (lo + mid) * (1 + 1e-9):
+            return False
+    return True
+
+
 def _condition_problems(model: Any, values: list[np.ndarray], batch: tuple[int, ...],
                         offset: int = 0) -> tuple[list[np.ndarray], list]:
     """The items' conditions on the symbolic fields of ``model``'s equations (a thickness
@@ -394,6 +443,8 @@ def _condition_problems(model: Any, values: list[np.ndarray], batch: tuple[int, 
         return [], []
     with np.errstate(all="ignore"):
         results = kernel(*values)
+    if not batch and _all_hold(model._conditions, results):  # the common case, in floats
+        return [], []
     masks, problems, k = [], [], 0
     for item, field, kind, bounds, error, requirement, names in model._conditions:
         n = {"range": 1, "triangle": 3}.get(kind, 6)

@@ -43,7 +43,7 @@ from ..errors import ParameterError
 from ..parameters import item_symbols
 from ..symbolic.equations import Equations
 from ..symbolic.speed import speed_polynomial
-from ._condition_checks import _condition_error, _condition_problems, _inertia_checks
+from ._condition_checks import CONDITION_RUNTIME
 from ._condition_source import condition_source
 from ._evaluation import (
     _RESERVED,
@@ -91,9 +91,7 @@ _RUNTIME = (
     _split_columns,
     _real_values,
     _mass_problems,
-    _condition_error,
-    _inertia_checks,
-    _condition_problems,
+    *CONDITION_RUNTIME,
     _NumericCore,
     ModelSpec,
     NumericModel,
