@@ -42,6 +42,7 @@ from .assembly import Assembly, Placed, signal_name
 from .blocks import ReducedRows
 from .generic import GenericMatrix
 from .linalg import UnionFind, product, solve_exact
+from .near_redundancy import NEAR_RTOL, NearRedundancy, near_dependent_rows
 
 CoordinateSpec = str | tuple[str, dict]
 
@@ -166,10 +167,17 @@ def partition(asm: Assembly, preference: list[int], chosen: Sequence[CoordinateS
     reduced_J: dict[int, sp.Matrix] = {}
     dropped: list = []
     redundant_names: list[str] = []
+    near_names: list[str] = []
     for g, bodies in members.items():
         J, owners = _group_rows(rows_of[g], bodies)
         if J.rows:
-            keep, drop = GenericMatrix(J).independent_rows()
+            gm = GenericMatrix(J)
+            keep, drop = gm.independent_rows()
+            near = near_dependent_rows(gm.values()[keep])
+            if near is not None:
+                near_names += _near_names(asm, near, [owners[r] for r in keep])
+                drop = sorted(drop + [keep[i] for i in near.dependent])
+                keep = [r for r in keep if r not in drop]
             for r in drop:
                 dropped.append(owners[r])
                 if owners[r][0].name not in redundant_names:
@@ -227,10 +235,12 @@ def partition(asm: Assembly, preference: list[int], chosen: Sequence[CoordinateS
             raise RedundantConstraintError(
                 redundant_names[0] if len(redundant_names) == 1 else None,
                 redundancy_message(redundant_names, len(dropped), "constraints"))
+        within = (f" ({', '.join(map(repr, near_names))} only to within rounding: their "
+                  "geometry is not exactly redundant, taken as meant)" if near_names else "")
         warnings.warn(
             f"{asm.system.name}: redundant constraints accepted as declared "
             f"(redundant_constraints='least_norm'): {', '.join(map(repr, redundant_names))} "
-            f"repeat(s) what the others impose ({len(dropped)} dependent row(s)); the "
+            f"repeat(s) what the others impose ({len(dropped)} dependent row(s)){within}; the "
             "reactions are shared by least norm", ModelWarning, stacklevel=3)
 
     # number the independent coordinates: by preference (default) or the user's order
@@ -320,6 +330,30 @@ def joint_coordinates(asm: Assembly, preference: list[int]) -> list[CoordinateSp
                 rows = trial
                 chosen.append((order, spec))
     return [spec for _, spec in sorted(chosen, key=lambda t: t[0])]
+
+
+def _near_names(asm: Assembly, near: NearRedundancy, owners: list) -> list[str]:
+    """The constraints of a near redundancy (refused unless the system declares
+    ``redundant_constraints="least_norm"``, which takes them as redundant)."""
+    names: list[str] = []
+    for i in near.involved:
+        if owners[i][0].name not in names:
+            names.append(owners[i][0].name)
+    if asm.system.redundant_constraints == "least_norm":
+        return names
+    lost = len(near.dependent)
+    raise RedundantConstraintError(
+        names[0] if len(names) == 1 else None,
+        f"nearly redundant constraints: {', '.join(map(repr, names))} are independent only "
+        f"by {near.ratio:.2g} (the smallest singular value of their rows over the largest, "
+        f"below {NEAR_RTOL:g}), so together they remove {lost} degree(s) of freedom that "
+        "exactly redundant constraints would leave free (two bearings meant to share an axis "
+        "whose rounded directions differ lock the hinge). If they are meant to be redundant, "
+        "give the axes and points exactly (integers, rationals, sympy.sqrt or symbols) and "
+        "declare redundant_constraints='least_norm', or declare it as they are (rows within "
+        f"{NEAR_RTOL:g} are then taken as redundant); if the geometry is meant to be this "
+        "close to a singular position, move it away: linearized about it, the motion ratios "
+        "are of the order of the inverse of that ratio")
 
 
 def _group_rows(cons: list[Placed[Constraint]], bodies: list[int]) -> tuple[sp.Matrix, list]:
