@@ -29,6 +29,7 @@ from ...analysis.control_design import (
 )
 from ...items.wing import thesis_a2_derivatives
 from ..half_car_wings.numerics import _interpolated_road
+from ..runner import run_steps
 from .design import (
     CONTROLS,
     MEASURED,
@@ -256,9 +257,5 @@ def compute_study(settings: Settings, progress: Callable[[str], None] | None = N
         ("vehicles", "wings on other vehicles", lambda: setattr(
             res, "vehicles", vehicles_study(settings.quick) if settings.vehicles else {})),
     )
-    for i, (key, text, fn) in enumerate(steps, start=2):
-        t = time.perf_counter()
-        fn()
-        res.seconds[key] = time.perf_counter() - t
-        say(f"[{i}/8] {text}: {res.seconds[key]:.1f} s")
+    run_steps(res, steps, say)
     return res

@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-import json
-import time
 from pathlib import Path
 
 from ..half_car_wings.output import MARKER, check_output_folder
-from ..half_car_wings.run import StudyRun, _InterruptGuard, _version, write_csv
-from ..output import PartialFolder
+from ..runner import StudyRun, run_into_folder, write_csv
 from .compute import ActiveResults, compute_study
 from .design import Settings
 
@@ -32,45 +29,23 @@ def write_csvs(res: ActiveResults, out: Path) -> list[Path]:
     return [write_csv(out / name, rows) for name, rows in files.items()]
 
 
+def _readme(res: ActiveResults, lines: list[str]) -> str:
+    return ("Actively tilted wings on the half car (symeom study active-wings)\n\n"
+            "Headline numbers:\n" + "".join(f"  - {h}\n" for h in lines) +
+            "\nFiles: report.html (self-contained), *.png (its figures), *.csv (SI "
+            "units; nan = unstable there, not computed).\n")
+
+
 def study_run(out: str | Path, quick: bool = False, progress: bool = True,
               cache: bool = True) -> StudyRun:
     """Run the study into the folder ``out``; the report, headlines and results."""
     from .report import headlines, render_study
 
     target = check_output_folder(out)
-    t0 = time.perf_counter()
-    with _InterruptGuard() as guard:
-        def say(text: str) -> None:
-            guard.check()
-            if progress:
-                print(f"  {time.perf_counter() - t0:5.1f} s  {text}", flush=True)
-
-        partial = PartialFolder(target)  # locked; a killed run's folder is cleaned later
-        tmp = partial.path
-        try:
-            say(f"[1/8] deriving the three cars ({'quick' if quick else 'full'} run; "
-                f"writing to {target})")
-            res = compute_study(Settings.make(quick), say, cache=cache)
-            write_csvs(res, tmp)
-            say("writing figures and report.html")
-            path = render_study(res, tmp, say)
-            seconds = time.perf_counter() - t0
-            lines = headlines(res)
-            (tmp / "README.txt").write_text(
-                "Actively tilted wings on the half car (symeom study active-wings)\n\n"
-                "Headline numbers:\n" + "".join(f"  - {h}\n" for h in lines) +
-                "\nFiles: report.html (self-contained), *.png (its figures), *.csv (SI "
-                "units; nan = unstable there, not computed).\n", encoding="utf-8")
-            (tmp / MARKER).write_text(json.dumps({
-                "study": "active-wings", "quick": quick, "seconds": round(seconds, 1),
-                "created": time.strftime("%Y-%m-%dT%H:%M:%S"), "symeom": _version()},
-                indent=1) + "\n", encoding="utf-8")
-            partial.publish(guard)
-        except BaseException:
-            guard.deferred = True
-            partial.discard()
-            raise
-    return StudyRun(target / path.name, seconds, lines, res)
+    return run_into_folder(
+        target, "active-wings", "[1/8] deriving the three cars", quick, progress,
+        lambda say: compute_study(Settings.make(quick), say, cache=cache), write_csvs,
+        render_study, headlines, _readme, MARKER)
 
 
 def run_study(out: str | Path, quick: bool = False, progress: bool = True,

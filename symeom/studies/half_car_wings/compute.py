@@ -15,6 +15,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from ...analysis import frequency_response, stability_margin, wheelbase_filter
+from ..runner import run_steps
 from .configuration import (
     CONFIGURATIONS,
     CONVENTIONS,
@@ -296,9 +297,5 @@ def compute_study(settings: Settings, progress: Callable[[str], None] | None = N
         ("beyond", "beyond quasi-steady: lift lag, stall, damped hinge",
          lambda: beyond_quasi_steady_study(settings, cache)),
     )
-    for i, (attr, text, fn) in enumerate(steps, start=2):
-        t = time.perf_counter()
-        setattr(res, attr, fn())
-        res.seconds[attr] = time.perf_counter() - t
-        say(f"[{i}/{len(steps) + 1}] {text}: {res.seconds[attr]:.1f} s")
+    run_steps(res, steps, say)
     return res

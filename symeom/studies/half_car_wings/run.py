@@ -3,38 +3,21 @@
 The output folder is written all at once: everything goes into a temporary
 folder beside it, which replaces the target only when the report is complete,
 so an interrupted or failed run leaves the target as it was.  The target is
-checked before anything is computed.
+checked before anything is computed.  The skeleton is shared with the other
+studies (:mod:`symeom.studies.runner`); this module holds the study's CSV rows.
 """
 
 from __future__ import annotations
 
-import csv
-import json
-import sys
-import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..output import InterruptGuard, PartialFolder
+from ..output import InterruptGuard
+from ..runner import StudyRun, run_into_folder, write_csv
 from .compute import StudyResults, compute_study
 from .configuration import Settings
 from .output import MARKER, OutputFolderError, check_output_folder, folder_readme
 
-__all__ = ["OutputFolderError", "StudyRun", "run_study", "study_run", "write_csvs"]
-
-
-def write_csv(path: Path, rows: list[dict]) -> Path:
-    """Write a list of dicts (same keys) as CSV; floats with 8 significant digits.
-
-    ``inf`` and ``nan`` are written as such (see the folder's ``README.txt``).
-    """
-    keys = list(rows[0]) if rows else []
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(keys)
-        for r in rows:
-            w.writerow([f"{r[k]:.8g}" if isinstance(r[k], float) else r[k] for k in keys])
-    return path
+__all__ = ["OutputFolderError", "StudyRun", "run_study", "study_run", "write_csv", "write_csvs"]
 
 
 def _eig_rows(eigs: dict) -> list[dict]:
@@ -93,70 +76,17 @@ def write_csvs(res: StudyResults, out: Path) -> list[Path]:
 _InterruptGuard = InterruptGuard
 
 
-@dataclass
-class StudyRun:
-    """What a run produced.
-
-    Attributes
-    ----------
-    path : Path
-        The report file (``out/report.html``).
-    seconds : float
-        Wall time of the run [s].
-    headlines : list of str
-        The headline numbers, one sentence each.
-    results : StudyResults
-        Everything computed.
-    """
-
-    path: Path
-    seconds: float
-    headlines: list[str] = field(default_factory=list)
-    results: StudyResults | None = None
-
-
 def study_run(out: str | Path, quick: bool = False, progress: bool = True,
               cache: bool = True) -> StudyRun:
     """Run the study into the folder ``out`` (see :func:`run_study`); details of the run."""
     from .sections import headlines, render_study
 
     target = check_output_folder(out)
-    t0 = time.perf_counter()
-
-    with _InterruptGuard() as guard:
-        def say(text: str) -> None:
-            guard.check()
-            if progress:
-                print(f"  {time.perf_counter() - t0:5.1f} s  {text}", flush=True)
-
-        partial = PartialFolder(target)
-        tmp = partial.path
-        try:
-            say(f"[1/10] deriving the models ({'quick' if quick else 'full'} run; "
-                f"writing to {target})")
-            res = compute_study(Settings.make(quick), say, cache=cache)
-            write_csvs(res, tmp)
-            say("writing figures and report.html")
-            path = render_study(res, tmp, say)
-            seconds = time.perf_counter() - t0
-            lines = headlines(res)
-            (tmp / "README.txt").write_text(folder_readme(res, lines), encoding="utf-8")
-            (tmp / MARKER).write_text(json.dumps({
-                "study": "half-car-wings", "quick": quick, "seconds": round(seconds, 1),
-                "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
-                "symeom": _version()}, indent=1) + "\n", encoding="utf-8")
-            partial.publish(guard)
-        except BaseException:
-            guard.deferred = True  # a second Ctrl-C must not stop the clean-up
-            partial.discard()
-            raise
-    if progress:  # the folder is in place: a late Ctrl-C no longer undoes anything
-        print(f"  {time.perf_counter() - t0:5.1f} s  done", flush=True)
-    return StudyRun(target / path.name, seconds, lines, res)
-
-
-def _version() -> str:
-    return sys.modules["symeom"].__version__
+    return run_into_folder(
+        target, "half-car-wings", "[1/10] deriving the models", quick, progress,
+        lambda say: compute_study(Settings.make(quick), say, cache=cache),
+        lambda res, tmp: write_csvs(res, tmp), render_study, headlines,
+        lambda res, lines: folder_readme(res, lines), MARKER)
 
 
 def run_study(out: str | Path, quick: bool = False, progress: bool = True,
