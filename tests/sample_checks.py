@@ -26,7 +26,11 @@ def transfer(eqs, s: complex, **values) -> np.ndarray:
     ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``, ``y = Cq q + Cv v + Ca v' + D u``
     (``Ca`` with ``v' = M^-1 (F u - C v - K q)``, as symeom and EoM):
     ``q = (s I - R)^-1 S v`` and ``(M s + C + K (s I - R)^-1 S) v = (F + G s) u``."""
-    n = matrices(eqs, **values)
+    return transfer_of(matrices(eqs, **values), s)
+
+
+def transfer_of(n: dict, s: complex) -> np.ndarray:
+    """:func:`transfer` from numeric matrices ``n`` (``M, C, K, F, G, R, S, Cq, Cv, Ca, D``)."""
     nq = n["R"].shape[0]
     Q = np.linalg.solve(s * np.eye(nq) - n["R"], n["S"])  # q = Q v
     v = np.linalg.solve(n["M"] * s + n["C"] + n["K"] @ Q, n["F"] + n["G"] * s)
