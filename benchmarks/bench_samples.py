@@ -5,9 +5,11 @@
     python benchmarks/bench_samples.py [--only NAME ...] [--limit SECONDS]
 
 For each sample: the number of states, its argument, the derivation time with
-numbers (the model's defaults) and with the parameters of :data:`SYMBOLIC` as
-symbols (every parameter unless listed), each once in a fresh process with a
-cold SymPy cache.  Writes ``results/samples.json`` and the table
+numbers (the model's defaults, the exact path ``symeom.derive``) and with the
+parameters of :data:`SYMBOLIC` as symbols (every parameter unless listed), each
+once in a fresh process with a cold SymPy cache; for the cars of
+:data:`FLOAT_PATH` also the float path ``symeom.derive_numeric`` and how far its
+K is from the exact one.  Writes ``results/samples.json`` and the table
 ``docs/benchmarks/eom-samples.md``, with the "what it is" and "checked against"
 columns from :data:`DESCRIPTIONS`.
 """
@@ -58,6 +60,15 @@ DESCRIPTIONS = {
                                   "tyre lag by hand (3 speeds); statics"),
     "full_car_a_arm_pushrod": ("A-arm push-rod full car: transient tyres, differentials, "
                                "anti-roll bar", "benchmark only (see the guide)"),
+    "full_car_a_arm": ("full car, A-arms as links, linear tyres, anti-roll bars",
+                       "sym/antisym decoupling; statics and wheel rates from the link "
+                       "kinematics; Ackermann, understeer gradient"),
+    "full_car_a_arm_diff": ("full car, A-arms, open differentials, linear tyres",
+                            "decoupling; statics by virtual work; diff half-sum speed; "
+                            "understeer gradient (slow tests)"),
+    "full_car_steering": ("full car, A-arms, rack-and-pinion steering",
+                          "decoupling; statics and wheel rates by hand; steering ratio "
+                          "10:1 from the geometry"),
     "pyramid": ("pyramid of blocks on strings", "independent linearizer (1 and 2 rows)"),
     "five_bar_pendulum": ("five-bar loop with springs (IFToMM)", "independent linearizer with "
                           "the file's zero preloads"),
@@ -75,6 +86,12 @@ SYMBOLIC = {
     "quarter_car_a_arm_pushrod": ("u", "m", "kt", "ct", "ks", "cs", "cf"),
     "full_car_a_arm_pushrod": ("u", "ks", "cs", "kt", "ct", "cf", "cr", "karb", "m", "Ix",
                                "Iy", "Iz"),
+    "full_car_a_arm": ("u", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "m", "Ix", "Iy", "Iz",
+                       "cfy", "cry", "muf", "mur", "g"),
+    "full_car_a_arm_diff": ("u", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "m", "Ix", "Iy",
+                            "Iz"),
+    "full_car_steering": ("u", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "ct", "m", "Ix", "Iy",
+                          "Iz"),
     "five_bar_pendulum": ("k1", "k2"),  # the file balances its own masses only
 }
 
@@ -119,6 +136,33 @@ def measure(name: str, limit_s: float) -> dict:
             if key == "symbolic":
                 out["symbols"] = len(system.parameters) if kwargs["symbolic"] == "all" \
                     else len(kwargs["symbolic"])
+        if name in FLOAT_PATH:
+            out["float"] = _float_path(build)
+    return out
+
+
+#: Samples whose float-path derivation (``symeom.derive_numeric``) is timed as well.
+FLOAT_PATH = ("full_car_a_arm_pushrod", "full_car_a_arm", "full_car_a_arm_diff",
+              "full_car_steering")
+
+
+def _float_path(build) -> dict:
+    """Time of ``derive_numeric`` and the largest relative difference of its K from the exact
+    path's (the exact derivation repeated), or the error it raised."""
+    import numpy as np
+
+    import symeom
+
+    system = build()
+    t0 = time.perf_counter()
+    try:
+        eqs = symeom.derive_numeric(system)
+    except symeom.ModelError as exc:
+        return {"error": type(exc).__name__}
+    out = {"s": time.perf_counter() - t0}
+    exact = symeom.derive(build())
+    K = np.array(exact.K.evalf(), dtype=float)
+    out["K_rel_diff"] = float(np.abs(eqs.K - K).max() / np.abs(K).max())
     return out
 
 
@@ -173,6 +217,14 @@ def markdown(res: dict) -> str:
     for name, names in SYMBOLIC.items():
         if name in res["samples"]:
             lines.append(f"- `{name}`: {', '.join(f'`{n}`' for n in names)}")
+    floats = [(n, e["float"]) for n, e in res["samples"].items() if "float" in e]
+    if floats:
+        lines += ["", "The float path (`symeom.derive_numeric`, NumPy) of the largest cars, "
+                      "against the exact path with numbers (the table's 'numeric'):", ""]
+        for name, f in floats:
+            lines.append(f"- `{name}`: " + (f"refused ({f['error']})" if "error" in f else
+                         f"{s(f['s'])}, K differs from the exact path's by "
+                         f"{f['K_rel_diff']:.1e} of its largest entry"))
     lines += ["", f"Times: one derivation each in a fresh process after a warm-up, SymPy cache "
                   f"cleared ({res['wall_s']:.0f} s in all), `nproc` = {m['nproc']}, load "
                   f"average {m['load_average']} at the start: a shared, noisy machine."]

@@ -33,7 +33,7 @@ here), the drop-link end of the anti-roll arm rises by ``z_b``, the wheel steers
    ``(w / 8)^2`` for the slowest handling root near 8 1/s; at 1e-6 the solve with the
    free heading and position loses the digits).
 5. The symbolic derivation (17 parameters, the one the checks above evaluate)
-   equals the numeric one.
+   equals the numeric one (slow test).
 """
 
 from __future__ import annotations
@@ -148,6 +148,7 @@ def test_steady_cornering_ackermann_and_understeer(eqs, num):
     assert K_model == pytest.approx(K_hand, rel=1e-3)
 
 
+@pytest.mark.slow
 def test_symbolic_equals_numeric(eqs):
     assert_symbolic_equals_numeric(eqs, symeom.derive(sample.full_car_a_arm()))
 

@@ -8,9 +8,11 @@ import sympy as sp
 
 from symeom import Actuator, Body, FlexPoint, RigidPoint, System
 
+_CENTIMETRE = sp.Rational(1, 100)
+
 
 def rack_and_pinion(system: System, at: Any, *, rack_mass: Any = 20, pinion_inertia: Any = 0.2,
-                    pinion_radius: Any = sp.Rational(1, 100), column_damping: Any = 5,
+                    pinion_radius: Any = _CENTIMETRE, column_damping: Any = 5,
                     chassis: str = "Chassis", velocity: Any = (0, 0, 0)) -> None:
     """Add a steering rack, its pinion and the steering torque input on ``chassis``.
 

@@ -18,6 +18,6 @@ SAMPLES = (
     "pendulum_1dof", "pendulum_spring", "pendulum_2dof", "double_pendulum",
     "cross_axis_double_pendulum", "top", "ziegler", "n_dof", "beam", "hanging_chain",
     "bricard", "drag_race", "b_train", "bendy_bus", "full_car_ride",
-    "quarter_car_a_arm_pushrod", "full_car_a_arm_pushrod", "pyramid", "five_bar_pendulum",
-    "planar_loops",
+    "quarter_car_a_arm_pushrod", "full_car_a_arm_pushrod", "full_car_a_arm",
+    "full_car_a_arm_diff", "full_car_steering", "pyramid", "five_bar_pendulum", "planar_loops",
 )

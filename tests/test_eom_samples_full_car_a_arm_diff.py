@@ -1,0 +1,98 @@
+"""EoM_samples' full car with A-arms and open differentials (``input_ex_full_car_A_arm_diff``).
+
+One numeric derivation (about 40 s: a slow module), with a spin sensor per wheel
+added (outputs do not change M, C, K): each wheel's spin about y relative to the
+chassis, on the same line sense as the axle-speed sensors.  Corner kinematics:
+``a_arm_checks.a_arm_motion`` (NumPy, the hard points of the specification).
+
+1. Symmetry: ``P X P = X`` for M, C, K (``a_arm_checks.mirror_map``).
+2. Statics: each front tyre carries ``g (m b / (2 L) + muf)``, each rear
+   ``g (m a / (2 L) + mur)``; by virtual work over the corner's freedom the spring
+   carries ``T = (Z z_w' - mu g z_u') / l'`` (``z_u'`` the upright's mass centre 0.1 m
+   inboard of the wheel centre); the anti-roll bars, the differentials' gears and the
+   tyres' longitudinal points carry nothing.
+3. Open differential: the carrier turns at the half sum of the side gears, and the
+   side gears with the wheels (plunge and CV joints pass the spin): for every state
+   the axle speed reads ``(w_left + w_right) / 2`` of the wheels' spin sensors.
+
+Steady cornering is checked on ``full_car_a_arm`` (the same hard points).  Here the
+yaw gain at 22.4 m/s is the two-axle model's to 1e-4 with the wheels' spin inertia
+``Iw = 0`` but 1.2e-3 above it with the default 1.75 kg m^2 (the spinning wheels'
+gyroscopic couples in the turn), which is not derived by hand here, so not
+asserted.
+"""
+
+from __future__ import annotations
+
+import pytest
+from a_arm_checks import a_arm_motion, assert_mirror_symmetric, point_velocity, spring_rate_ratio
+from sample_checks import matrices
+
+import symeom
+from symeom import Sensor
+from symeom.models.builders import AArmGeometry
+from symeom.models.eom_samples import full_car_a_arm_diff as sample
+
+pytestmark = pytest.mark.slow
+
+D = {p.name: p.default for p in sample.PARAMETERS}
+
+
+@pytest.fixture(scope="module")
+def eqs():
+    s = sample.full_car_a_arm_diff()
+    for c, x, y in (("LF", D["a"], D["tf"] / 2), ("RF", D["a"], -D["tf"] / 2),
+                    ("LR", -D["b"], D["tr"] / 2), ("RR", -D["b"], -D["tr"] / 2)):
+        s.add(Sensor(f"{c} spin", (f"{c} Wheel+hub", "Chassis"),
+                     ((x, y, D["r"]), (x, y - 0.1, D["r"])), twist=True, order=2,
+                     units="rad/s"))
+    return symeom.derive(s)
+
+
+@pytest.fixture(scope="module")
+def n(eqs):
+    return matrices(eqs)
+
+
+def test_mirror_symmetry(eqs, n):
+    assert_mirror_symmetric(n, eqs.coordinates)
+
+
+def corner(front: bool) -> dict:
+    a, t = (D["a"], D["tf"]) if front else (-D["b"], D["tr"])
+    r, y0 = D["r"], t / 2
+    hp = {k: tuple(float(c) for c in v)
+          for k, v in AArmGeometry.specification(r).placed(a, t).items()}
+    tw = a_arm_motion(hp)
+    return {"dz": point_velocity(tw, 1, (a, y0, r))[2],
+            "dz_upright": point_velocity(tw, 1, (a, y0 - 0.1, r))[2],
+            "dl": spring_rate_ratio(tw, 0, hp)}
+
+
+def test_static_loads_and_spring_preloads_by_hand(eqs):
+    pre = {k: float(v[0]) for k, v in eqs.preloads.items() if len(v) == 1}
+    g, m, a, b = D["g"], D["m"], D["a"], D["b"]
+    L = a + b
+    for c in ("LF", "LR", "RF", "RR"):
+        front = c[1] == "F"
+        mu = D["muf"] if front else D["mur"]
+        Z = g * (m * (b if front else a) / (2 * L) + mu)
+        assert pre[f"{c} Tire Z"] == pytest.approx(Z, rel=1e-12)
+        k = corner(front)
+        T = (Z * k["dz"] - mu * g * k["dz_upright"]) / k["dl"]
+        assert pre[f"{c} Suspension spring"] == pytest.approx(T, rel=1e-9)
+        assert abs(pre[f"{c} Tire X"]) < 1e-9 * Z and abs(pre[f"{c} Diff gear"]) < 1e-9 * Z
+    assert abs(pre["Front Anti-roll bar"]) < 1e-9 and abs(pre["Rear anti-roll bar"]) < 1e-9
+
+
+@pytest.mark.parametrize("axle, left, right", [("Front", "LF", "RF"), ("Rear", "LR", "RR")])
+def test_open_differential_speed_split(eqs, n, axle, left, right):
+    row = {o: i for i, o in enumerate(eqs.outputs)}
+    for name in ("Cq", "Cv", "Ca"):
+        C = n[name]
+        carrier = C[row[f"{axle}_axle_speed"]]
+        half_sum = (C[row[f"{left}_spin"]] + C[row[f"{right}_spin"]]) / 2
+        scale = max(abs(C[row[f"{left}_spin"]]).max(), 1e-300)
+        assert abs(carrier - half_sum).max() <= 1e-9 * scale, name
+    assert abs(n["Cv"][row[f"{left}_spin"]]).max() > 0  # the wheels do spin
+
