@@ -34,8 +34,14 @@ Differences from the input file: the front and rear geometries are one
 parameter); ``r`` is one radius front and rear; the massless bodies carry no
 weight item (it is zero); the dummy steer input 'δ' acts between the chassis and
 the ground with a zero gain (EoM attaches it to the ground at both ends; symeom
-refuses an item between a body and itself); sensors whose EoM units are degrees
-keep EoM's gains (180/π).  ``ARGUMENT = "u"``.
+refuses an item between a body and itself); the tyre-load sensors 'Z_..' feed the
+road through with ``-kt`` (the file's ``+kt`` adds the road's rise to the wheel's,
+``kt (z_w + z_r)``; ``-kt`` is the load change ``kt (z_w - z_r)`` that EoM_samples'
+script subtracts from the static load, as in ``input_ex_full_car_A_arm_diff``);
+the rigid 'wheel, X' is a rolling contact (``rolling_axis`` y; the file holds a
+material point of the wheel); sensors whose EoM units are degrees keep EoM's gains
+(180/π).  ``ARGUMENT = None``: EoM_samples' scripts run it at
+one speed (the speed ``u`` is a parameter like the others).
 """
 
 from __future__ import annotations
@@ -58,7 +64,7 @@ from symeom import (
 )
 from symeom.models.builders import AArmGeometry, five_link_corner, point_tyre
 
-ARGUMENT = "u"
+ARGUMENT = None
 
 _DTR = math.pi / 180
 
@@ -136,7 +142,7 @@ def full_car_a_arm(symbolic=(), **values) -> System:
         s.add(Actuator(f"u_{c}", (wheel, "ground"), ((x, y, tenth), (x, y, 0)), gain=kt,
                        units="m"))
         s.add(Sensor(f"Z_{c}", (wheel, "ground"), ((x, y, tenth), (x, y, 0)), gain=kt,
-                     actuator=f"u_{c}", actuator_gain=kt, units="N"))
+                     actuator=f"u_{c}", actuator_gain=-kt, units="N"))
         s.add(Sensor(f"α_{c}", (wheel, "ground"), ((x, y, 0), (x, y - tenth, 0)), order=2,
                      frame="body", gain=1 / u, units="rad",
                      **({"actuator": "δ", "actuator_gain": -_DTR} if c == "lf" else {})))

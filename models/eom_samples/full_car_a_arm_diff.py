@@ -34,9 +34,12 @@ Z' is 'LF Tire load' (the same for every corner); the front and rear geometries
 are one (``AArmGeometry.specification(r)``, as in the specs file); the dummy steer
 input 'δ_f' acts between the chassis and the ground with a zero gain (EoM
 attaches it to the chassis at both ends; symeom refuses an item between a body
-and itself).  At ``u = 0`` the file leaves the slip dampers and slip-angle
+and itself); the rigid 'Tire X' is a rolling contact (``rolling_axis`` y; the file
+holds a material point of the spinning wheel, a spurious stiffness against the
+spin).  At ``u = 0`` the file leaves the slip dampers and slip-angle
 sensors out; so does this model, and also 'β' and 'α_u' (their gains divide by
-``u``).  ``ARGUMENT = "u"``.
+``u``).  ``ARGUMENT = None``: EoM_samples' scripts run it at one speed
+(the speed ``u`` is a parameter like the others).
 """
 
 from __future__ import annotations
@@ -59,7 +62,7 @@ from symeom import (
 )
 from symeom.models.builders import AArmGeometry, a_arm_corner, differential_drive, point_tyre
 
-ARGUMENT = "u"
+ARGUMENT = None
 
 _DTR = math.pi / 180
 

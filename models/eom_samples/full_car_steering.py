@@ -29,7 +29,9 @@ EoM_samples' driver speed, 80 km/h.
 Differences from the input file: the pinion's rotary damper, a second item named
 'Pinion housing' in the file (symeom names items uniquely), is the 'Column
 damper'; the rack and the pinion move forward at ``u`` with the chassis (the
-file leaves them at rest, a nominal motion the rack housing does not allow).  ``ARGUMENT = "u"``.
+file leaves them at rest, a nominal motion the rack housing does not allow).
+``ARGUMENT = None``: EoM_samples' scripts run it at one speed (the speed ``u`` is
+a parameter like the others).
 """
 
 from __future__ import annotations
@@ -51,7 +53,7 @@ from symeom import (
 )
 from symeom.models.builders import AArmGeometry, a_arm_corner, point_tyre, rack_and_pinion
 
-ARGUMENT = "u"
+ARGUMENT = None
 
 PARAMETERS = (
     Parameter("u", 80 / 3.6, "m/s", "forward speed"),
