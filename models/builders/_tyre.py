@@ -1,4 +1,5 @@
-"""A tyre with a massless contact patch: vertical rate and a transient lateral lag."""
+"""Tyres: with a massless contact patch (vertical rate and a transient lateral lag), or
+acting at the contact point (vertical rate and slip dampers, no lag)."""
 
 from __future__ import annotations
 

@@ -15,9 +15,10 @@ sideways, the 'Pinion' (0.2 kg m^2 about x, radius 0.01 m) drives it, the input
 longitudinal slip damper 'Tire, X' (``20000 / u``); the lateral tyre forces are
 the inputs 'Y_..' and the aligning moments 'N_..' (EoM_samples' driver script
 closes the loop with a nonlinear tyre), so the car alone has no lateral
-stiffness.  Outputs per corner: 'Zs_..', 'Zd_..' (tyre load, spring and damper
-parts), 'u_..', 'v_..' (contact point velocities in the wheel's frame), 'δ_..'
-(steer angle relative to the chassis), 'γ_..' (camber); for the chassis 'β',
+stiffness (its free steering, yaw and roll then have a slow antisymmetric
+divergence, a root near +0.04 1/s at 80 km/h).  Outputs per corner: 'Zs_..',
+'Zd_..' (tyre load, spring and damper parts), 'u_..', 'v_..' (contact point
+velocities in the wheel's frame), 'δ_..' (steer angle relative to the chassis), 'γ_..' (camber); for the chassis 'β',
 'Chassis p', 'Chassis q', 'r', 'y', 'z', 'ϕ', 'θ', 'ψ', 'ru' and 'α_u-δ'.
 :func:`symeom.mirror` adds the right side.
 
