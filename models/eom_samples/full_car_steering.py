@@ -18,8 +18,9 @@ closes the loop with a nonlinear tyre), so the car alone has no lateral
 stiffness (its free steering, yaw and roll then have a slow antisymmetric
 divergence, a root near +0.04 1/s at 80 km/h).  Outputs per corner: 'Zs_..',
 'Zd_..' (tyre load, spring and damper parts), 'u_..', 'v_..' (contact point
-velocities in the wheel's frame), 'δ_..' (steer angle relative to the chassis), 'γ_..' (camber); for the chassis 'β',
-'Chassis p', 'Chassis q', 'r', 'y', 'z', 'ϕ', 'θ', 'ψ', 'ru' and 'α_u-δ'.
+velocities in the wheel's frame), 'δ_..' (steer angle relative to the chassis),
+'γ_..' (camber); for the chassis 'β', 'Chassis p', 'Chassis q', 'r', 'y', 'z',
+'ϕ', 'θ', 'ψ', 'ru' and 'α_u-δ'.
 :func:`symeom.mirror` adds the right side.
 
 Parameter defaults are the file's (its ``chassis`` and ``susp`` structs and
