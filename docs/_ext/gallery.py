@@ -37,7 +37,8 @@ SMALL_OPS = 400
 #: their pages show the docstring, parameters, items and drawing, and say how to get the
 #: rest (``symeom derive`` / ``symeom report``).
 LIGHT = {"eom_samples.full_car_a_arm_pushrod", "eom_samples.quarter_car_a_arm_pushrod",
-         "eom_samples.full_car_a_arm_diff"}
+         "eom_samples.full_car_a_arm", "eom_samples.full_car_a_arm_diff",
+         "eom_samples.full_car_steering"}
 #: Processes that write the pages.
 WORKERS = 2
 #: Points of the root locus.
