@@ -12,11 +12,11 @@ x = ``-b``) is :func:`~symeom.models.builders.five_link_corner`: the 'wheel'
 slip damper ``cfy / u``, ``cry / u`` per tyre) and the rigid 'wheel, X' (no
 longitudinal slip: the wheels' spin is free and massless).  The anti-roll bars
 'F anti-roll', 'R anti-roll' (``krf``, ``krr`` [N m/rad], torsion between the
-left and right arms).  Inputs: the tyre forces 'Y_lf', 'Y_lr' [N] (a nonlinear
-tyre closes the loop in EoM_samples' time histories), the road 'u_lf', 'u_lr'
-[m], the 'm_lr' axle torque, the aerodynamic force 'Xa' and the steer angle 'δ'
+left and right arms).  Inputs per corner (lf, lr, rf, rr): the tyre forces
+'Y_lf' [N] (a nonlinear tyre closes the loop in EoM_samples' time histories) and
+the road 'u_lf' [m]; for the car the 'm_lr', 'm_rr' axle torques, the aerodynamic force 'Xa' and the steer angle 'δ'
 [°], which only feeds through to the front slip-angle sensors.  Outputs: the
-tyre loads 'Z_..', slip angles 'α_..', yaw rate 'r' [°/s], 'z_G' [mm], roll
+tyre loads 'Z_lf', slip angles 'α_lf', yaw rate 'r' [°/s], 'z_G' [mm], roll
 'ϕ', pitch 'θ', sideslip 'β', understeer angle 'α_u' [°], 'zddot_P' [g],
 'x_G', 'u_G' [km/h], 'y' [m], 'ψ' [°].  :func:`symeom.mirror` adds the right side.
 
@@ -34,7 +34,7 @@ Differences from the input file: the front and rear geometries are one
 parameter); ``r`` is one radius front and rear; the massless bodies carry no
 weight item (it is zero); the dummy steer input 'δ' acts between the chassis and
 the ground with a zero gain (EoM attaches it to the ground at both ends; symeom
-refuses an item between a body and itself); the tyre-load sensors 'Z_..' feed the
+refuses an item between a body and itself); the tyre-load sensors 'Z_lf' feed the
 road through with ``-kt`` (the file's ``+kt`` adds the road's rise to the wheel's,
 ``kt (z_w + z_r)``; ``-kt`` is the load change ``kt (z_w - z_r)`` that EoM_samples'
 script subtracts from the static load, as in ``input_ex_full_car_A_arm_diff``);

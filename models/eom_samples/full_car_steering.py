@@ -13,13 +13,14 @@ steering 'Rack', the rear ones on the chassis.  The steering gear
 sideways, the 'Pinion' (0.2 kg m^2 about x, radius 0.01 m) drives it, the input
 'L' is the steering torque [N m].  Tyres: 'Tire, Z' (``kt``, ``ct``) and the
 longitudinal slip damper 'Tire, X' (``20000 / u``); the lateral tyre forces are
-the inputs 'Y_..' and the aligning moments 'N_..' (EoM_samples' driver script
+the inputs 'Y_lf' ... and the aligning moments 'N_lf' ... (EoM_samples' driver script
 closes the loop with a nonlinear tyre), so the car alone has no lateral
 stiffness (its free steering, yaw and roll then have a slow antisymmetric
-divergence, a root near +0.04 1/s at 80 km/h).  Outputs per corner: 'Zs_..',
-'Zd_..' (tyre load, spring and damper parts), 'u_..', 'v_..' (contact point
-velocities in the wheel's frame), 'δ_..' (steer angle relative to the chassis),
-'γ_..' (camber); for the chassis 'β', 'Chassis p', 'Chassis q', 'r', 'y', 'z',
+divergence, a root near +0.04 1/s at 80 km/h).  Outputs per corner (lf, lr, rf, rr):
+'Zs_lf',
+'Zd_lf' (tyre load, spring and damper parts), 'u_lf', 'v_lf' (contact point
+velocities in the wheel's frame), 'δ_lf' (steer angle relative to the chassis),
+'γ_lf' (camber); for the chassis 'β', 'Chassis p', 'Chassis q', 'r', 'y', 'z',
 'ϕ', 'θ', 'ψ', 'ru' and 'α_u-δ'.
 :func:`symeom.mirror` adds the right side.
 
@@ -98,7 +99,7 @@ def full_car_steering(symbolic=(), **values) -> System:
     Returns
     -------
     System
-        Inputs ``L`` [N m], ``Y_..`` [N], ``N_..`` [N m]; outputs as the module
+        Inputs ``L`` [N m], ``Y_lf`` ... [N], ``N_lf`` ... [N m]; outputs as the module
         docstring lists them.
     """
     p = ParameterSet(PARAMETERS, symbolic, values, "full_car_steering")
