@@ -15,8 +15,8 @@ longitudinal slip: the wheels' spin is free and massless).  The anti-roll bars
 left and right arms).  Inputs per corner (lf, lr, rf, rr): the tyre forces
 'Y_lf' [N] (a nonlinear tyre closes the loop in EoM_samples' time histories) and
 the road 'u_lf' [m]; for the car the 'm_lr', 'm_rr' axle torques, the
-aerodynamic force 'Xa' and the steer angle 'δ' [°], which only feeds through to the front slip-angle sensors.  Outputs: the
-tyre loads 'Z_lf', slip angles 'α_lf', yaw rate 'r' [°/s], 'z_G' [mm], roll
+aerodynamic force 'Xa' and the steer angle 'δ' [°], which only feeds through to
+the front slip-angle sensors.  Outputs: the tyre loads 'Z_lf', slip angles 'α_lf', yaw rate 'r' [°/s], 'z_G' [mm], roll
 'ϕ', pitch 'θ', sideslip 'β', understeer angle 'α_u' [°], 'zddot_P' [g],
 'x_G', 'u_G' [km/h], 'y' [m], 'ψ' [°].  :func:`symeom.mirror` adds the right side.
 
