@@ -11,14 +11,14 @@ x = ``-b``) is :func:`~symeom.models.builders.five_link_corner`: the 'wheel'
 (:func:`~symeom.models.builders.point_tyre`): 'tire, Z' (``kt``), 'tire, Y' (the
 slip damper ``cfy / u``, ``cry / u`` per tyre) and the rigid 'wheel, X' (no
 longitudinal slip: the wheels' spin is free and massless).  The anti-roll bars
-'F anti-roll', 'R anti-roll' (``krf``, ``krr`` [N m/rad], torsion between the
-left and right arms).  Inputs per corner (lf, lr, rf, rr): the tyre forces
-'Y_lf' [N] (a nonlinear tyre closes the loop in EoM_samples' time histories) and
-the road 'u_lf' [m]; for the car the 'm_lr', 'm_rr' axle torques, the
-aerodynamic force 'Xa' and the steer angle 'δ' [°], which only feeds through to
-the front slip-angle sensors.  Outputs: the tyre loads 'Z_lf', slip angles 'α_lf', yaw rate 'r' [°/s], 'z_G' [mm], roll
-'ϕ', pitch 'θ', sideslip 'β', understeer angle 'α_u' [°], 'zddot_P' [g],
-'x_G', 'u_G' [km/h], 'y' [m], 'ψ' [°].  :func:`symeom.mirror` adds the right side.
+'F anti-roll', 'R anti-roll' (``krf``, ``krr`` [N m/rad], torsion between the left
+and right arms). Inputs per corner (lf, lr, rf, rr): the tyre forces 'Y_lf' [N] (a
+nonlinear tyre closes the loop in EoM_samples' time histories) and the road 'u_lf'
+[m]; for the car the 'm_lr', 'm_rr' axle torques, the aerodynamic force 'Xa' and the
+steer angle 'δ' [°], which only feeds through to the front slip-angle sensors.
+Outputs: the tyre loads 'Z_lf', slip angles 'α_lf', yaw rate 'r' [°/s], 'z_G' [mm],
+roll 'ϕ', pitch 'θ', sideslip 'β', understeer angle 'α_u' [°], 'zddot_P' [g], 'x_G',
+'u_G' [km/h], 'y' [m], 'ψ' [°]. :func:`symeom.mirror` adds the right side.
 
 Parameter defaults: the input file has none; they are those of EoM_samples'
 ``full_car_A_arm_time_history.jl`` (``r = 0.315``, ``u = 22.4``, ``a``, ``b``
