@@ -12,6 +12,8 @@ from typing import Any
 
 import numpy as np
 import sympy as sp
+from sympy.polys.domains import QQ, ZZ
+from sympy.polys.matrices import DomainMatrix
 
 from ..errors import FieldError, GeometryError, ModelError
 from ..parameters import item_symbols, signal_name, to_sympy
@@ -52,7 +54,22 @@ def vector3(value: Any, item: str, field: str) -> sp.Matrix:
     if all(_is_sequence(v) for v in vals):
         raise GeometryError(item, f"{field} must be a 3-vector, got a nested sequence (a "
                                   f"matrix){_matrix_hint(field)}")
-    return sp.Matrix([scalar(v, item, f"{field}[{k}]") for k, v in enumerate(vals)])
+    return _column([scalar(v, item, f"{field}[{k}]") for k, v in enumerate(vals)])
+
+
+def _column(entries: list[sp.Expr]) -> sp.Matrix:
+    """``sympy.Matrix(entries)``; for rational numbers built directly in SymPy's internal
+    (sparse, ZZ or QQ) form, as ``sympy.Matrix`` would, without its domain search (most
+    of an item's construction time in a numeric model)."""
+    if all(e.is_Integer for e in entries):
+        rep = DomainMatrix({i: {0: ZZ(int(e))} for i, e in enumerate(entries) if e},
+                           (len(entries), 1), ZZ)
+    elif all(e.is_Rational for e in entries):
+        rep = DomainMatrix({i: {0: QQ(int(e.p), int(e.q))} for i, e in enumerate(entries)
+                            if e}, (len(entries), 1), QQ)
+    else:
+        return sp.Matrix(entries)
+    return sp.MutableDenseMatrix._fromrep(rep)
 
 
 def _is_sequence(v: object) -> bool:
@@ -97,6 +114,10 @@ def nonnegative(value: sp.Expr, item: str, field: str, error: type[ModelError] =
     """Refuse a value that is negative: a number below zero, or an expression that is
     negative by its symbols' assumptions (``Symbol("m", negative=True)``)."""
     label = what or field
+    if value.is_Rational or value.is_Float:  # a plain number (no assumptions to ask)
+        if float(value) < 0:
+            raise error(item, f"negative {label} {float(value):.6g}")
+        return
     if value.is_number:
         if value.is_negative:
             raise error(item, f"negative {label} {float(value):.6g}")

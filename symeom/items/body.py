@@ -90,13 +90,15 @@ class Body(Item):
         for axis, moment in zip("xyz", self.inertia, strict=True):
             nonnegative(moment, self.name, f"inertia I{axis}{axis}", InertiaError,
                         f"moment of inertia I{axis}{axis}")
-        J = self.inertia_matrix
-        if J.free_symbols:
+        entries = [*self.inertia, *self.products]
+        if not all(e.is_number for e in entries):
             # with symbols only their assumptions can decide (a random point cannot: a
             # product of inertia may be large next to the moments of the model's own values)
             self._triangle_symbolic()
             return
-        ev = np.linalg.eigvalsh(np.array(J.evalf(), dtype=float))
+        ixx, iyy, izz, ixy, iyz, izx = (float(e) for e in entries)
+        J = np.array([[ixx, -ixy, -izx], [-ixy, iyy, -iyz], [-izx, -iyz, izz]])
+        ev = np.linalg.eigvalsh(J)
         big = max(abs(ev).max(), 1e-300)
         if ev.min() < -1e-9 * big:
             raise InertiaError(

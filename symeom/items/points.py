@@ -124,12 +124,17 @@ class RigidPoint(_PointItem):
         for b, r in zip(self.bodies, radii, strict=True):
             w = ctx.body(b, self.name).angular_velocity
             if any(c != 0 for c in w) and any(sp.simplify(c) != 0 for c in w.cross(r)):
-                warnings.warn(
-                    f"item '{self.name}': a contact of the spinning body '{b}' away from its "
-                    "spin axis has no rolling_axis, so it is held as a material point of the "
-                    "body (a spurious stiffness against the spin; a rolling wheel needs "
-                    "rolling_axis along its axle)", ModelWarning, stacklevel=4)
+                rolling_without_axis(self.name, b, stacklevel=5)
                 return
+
+
+def rolling_without_axis(item: str, body: str, stacklevel: int = 5) -> None:
+    """Warn that the contact ``item`` of the spinning ``body`` has no ``rolling_axis``."""
+    warnings.warn(
+        f"item '{item}': a contact of the spinning body '{body}' away from its "
+        "spin axis has no rolling_axis, so it is held as a material point of the "
+        "body (a spurious stiffness against the spin; a rolling wheel needs "
+        "rolling_axis along its axle)", ModelWarning, stacklevel=stacklevel)
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...items import GROUND
+from ...items.points import rolling_without_axis
 
 __all__ = ["Fallback", "FloatRecord", "twin_records"]
 
@@ -80,9 +81,14 @@ class _Geometry:
         self.ctx = ctx
         self.loc = {GROUND: np.zeros(3)}
         self.spins = {GROUND: False}
+        self.omega = {GROUND: np.zeros(3)}
         for b in bodies:
             self.loc[b.name] = _vec(b.location, as_float)
-            self.spins[b.name] = any(c != 0 for c in b.angular_velocity)
+            self.omega[b.name] = _vec(b.angular_velocity, as_float)
+            self.spins[b.name] = bool(np.any(self.omega[b.name]))
+
+    def spin(self, body: str) -> np.ndarray:
+        return self.omega[body]
 
     def location(self, body: str) -> np.ndarray:
         if body not in self.loc:
@@ -224,12 +230,16 @@ def _point_item(item, geo):
         None if item.axis is None else _vec(item.axis, geo.f))
     b1, b2 = item.bodies
     geo.location(b1), geo.location(b2)  # unknown bodies: the item's error
-    if kind == "RigidPoint" and rolling_axis is None and (geo.spins[b1] or geo.spins[b2]):
-        # a contact of a spinning body: the item's own warning where it applies
-        radii_exact = tuple(geo.ctx.radius(b, item.location, item.name) for b in item.bodies)
-        item._warn_if_rolling_without_axis(geo.ctx, radii_exact)
-    bf, bm = _direction_rows(forces, unit), _direction_rows(moments, unit)
     loc = _vec(item.location, geo.f)
+    if kind == "RigidPoint" and rolling_axis is None and (geo.spins[b1] or geo.spins[b2]) \
+            and forces and moments < 3:
+        # a contact of a spinning body away from its spin axis: the item's own warning
+        for b in item.bodies:
+            w, r = geo.spin(b), loc - geo.location(b)
+            if np.abs(np.cross(w, r)).max() > 1e-12 * np.abs(w).max() * np.abs(r).max():
+                rolling_without_axis(item.name, b)
+                break
+    bf, bm = _direction_rows(forces, unit), _direction_rows(moments, unit)
     blocks, radii = _point_rows(geo, item.bodies, (loc, loc), bf, bm)
     n = forces + moments
     if n == 0:
@@ -281,14 +291,26 @@ def _line_item(item, geo):
                         actuator_gain=float(f(item.actuator_gain)), units=item.units)]
 
 
+def _steady_spin(J: np.ndarray, w: np.ndarray) -> bool:
+    """Whether ``w`` lies along an axis of symmetry of ``J`` (to rounding), as
+    :meth:`symeom.items.body.Body._check` decides exactly."""
+    size = max(float(np.abs(J).max()), 1e-300)
+    n2 = float(w @ w)
+    if np.abs(np.cross(w, J @ w)).max() > 1e-12 * size * n2:
+        return False
+    P = np.eye(3) - np.outer(w, w) / n2
+    across = P @ J @ P
+    return bool(np.abs(across - (np.trace(across) / 2) * P).max() <= 1e-12 * size)
+
+
 def _body(item, geo):
-    if geo.spins[item.name]:
-        item._check()  # the body's own spin checks (steady spin about a symmetry axis)
     f = geo.f
     m = float(f(item.mass))
     ixx, iyy, izz = _vec(item.inertia, f)
     ixy, iyz, izx = _vec(item.products, f)
     J = np.array([[ixx, -ixy, -izx], [-ixy, iyy, -iyz], [-izx, -iyz, izz]])  # inertia_matrix
+    if geo.spins[item.name] and not _steady_spin(J, _vec(item.angular_velocity, f)):
+        item._check()  # the body's own spin errors
     v = _vec(item.velocity, f)
     mass = np.zeros((6, 6))
     mass[:3, :3] = m * np.eye(3)

@@ -38,27 +38,39 @@ def equilibrated(a: np.ndarray) -> np.ndarray:
 
 
 def pivot_columns(a: np.ndarray, order: list[int] | None = None) -> list[int]:
-    """Columns of ``a`` taken in ``order`` whenever they are independent of those taken."""
+    """Columns of ``a`` taken in ``order`` whenever they are independent of those taken.
+
+    Right-looking Gram-Schmidt: once a column is taken, every later column loses its
+    component along it (one rank-one update), so the next column taken is the first
+    later one whose remainder is above ``RTOL`` times its own length -- the greedy rule
+    in ``len(chosen)`` array operations instead of one loop step per column.  The taken
+    column is orthogonalised once more against the basis (twice is enough)."""
     a = equilibrated(a)
     m, n = a.shape
     order = list(range(n)) if order is None else list(order)
-    sizes = np.linalg.norm(a, axis=0)
-    basis = np.zeros((m, min(m, n)))
+    if not order or m == 0:
+        return []
+    W = a[:, order]
+    tol = RTOL * np.linalg.norm(W, axis=0)
+    basis = np.zeros((m, min(m, len(order))))
     chosen: list[int] = []
-    for j in order:
-        k = len(chosen)
-        if k == m:
+    start = 0
+    while len(chosen) < m and start < len(order):
+        rest = W[:, start:]
+        big = np.flatnonzero((np.linalg.norm(rest, axis=0) > tol[start:]) & (tol[start:] > 0))
+        if not big.size:
             break
-        if sizes[j] == 0:
+        k = start + int(big[0])
+        q = basis[:, : len(chosen)]
+        col = W[:, k] - q @ (q.T @ W[:, k])
+        nr = float(np.linalg.norm(col))
+        start = k + 1
+        if nr <= tol[k]:
             continue
-        col = a[:, j]
-        q = basis[:, :k]
-        r = col - q @ (q.T @ col)
-        r = r - q @ (q.T @ r)
-        nr = np.linalg.norm(r)
-        if nr > RTOL * sizes[j]:
-            basis[:, k] = r / nr
-            chosen.append(j)
+        col /= nr
+        basis[:, len(chosen)] = col
+        chosen.append(order[k])
+        W[:, start:] -= np.outer(col, col @ W[:, start:])
     return chosen
 
 

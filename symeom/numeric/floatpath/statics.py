@@ -45,31 +45,49 @@ class FloatStatics:
         """The item's tangent stiffness for reaction ``lam`` in ``q``, ``sum T_i^T H_ij T_j``
         over its body blocks, and the size of its terms (for zero tests)."""
         nq = self.part.nq
-        out = np.zeros((nq, nq))
         if not np.any(lam):
-            return out, 0.0
-        T = self.part.T
+            return np.zeros((nq, nq)), 0.0
         blocks = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float)
-        size = 0.0
-        for i, j, blk in self.asm.square_blocks(blocks):
-            Ti, Tj = T[6 * i : 6 * i + 6], T[6 * j : 6 * j + 6]
-            if not (np.any(blk) and np.any(Ti) and np.any(Tj)):
-                continue
-            out += Ti.T @ blk @ Tj
-            size = max(size, np.abs(Ti).max() * np.abs(blk).max() * np.abs(Tj).max())
-        return out, size
+        index = self._moving_index
+        slot: dict[int, int] = {}
+        placed = []
+        for rb, cb, blk in blocks:
+            i, j = index.get(rb), index.get(cb)
+            if i is None or j is None:
+                continue  # ground, or a body the coordinates do not move
+            placed.append((slot.setdefault(i, len(slot)), slot.setdefault(j, len(slot)), blk))
+        if not placed:
+            return np.zeros((nq, nq)), 0.0
+        H = np.zeros((6 * len(slot), 6 * len(slot)))
+        for a, b, blk in placed:
+            H[6 * a : 6 * a + 6, 6 * b : 6 * b + 6] += blk
+        Tb = np.vstack([self._body_T[i] for i in slot])
+        t = float(np.abs(Tb).max())
+        return Tb.T @ H @ Tb, t * float(np.abs(H).max()) * t
+
+    @cached_property
+    def _body_T(self) -> list[np.ndarray]:
+        T = self.part.T
+        return [T[6 * k : 6 * k + 6] for k in range(T.shape[0] // 6)]
+
+    @cached_property
+    def _moving_index(self) -> dict[str, int]:
+        """Index of every body that some coordinate moves, by name."""
+        return {b.name: k for k, b in enumerate(self.asm.bodies) if np.any(self._body_T[k])}
 
     def survives(self, item) -> bool:
-        """Whether the item's Hessian is non-zero in ``q`` (one unit reaction per row)."""
+        """Whether the item's Hessian is non-zero in ``q``.
+
+        The Hessian is linear in the reaction, so it vanishes for every reaction exactly
+        when it vanishes at a generic one: one evaluation at fixed, unrelated weights
+        of the rows (a cancellation between rows there would need the weights to be
+        tuned to the geometry)."""
         if item.record.hessian is None:
             return False
-        for r in range(item.rows.shape[0]):
-            unit = np.zeros(item.rows.shape[0])
-            unit[r] = 1.0
-            h, size = self.reduced_hessian(item, unit)
-            if size and np.abs(h).max() > ZERO * size:
-                return True
-        return False
+        nrows = item.rows.shape[0]
+        generic = 0.5 + (np.arange(1, nrows + 1) * 0.6180339887498949) % 1.0
+        h, size = self.reduced_hessian(item, generic)
+        return bool(size and np.abs(h).max() > ZERO * size)
 
     # ------------------------------------------------------------ the elastic forces
     @cached_property
