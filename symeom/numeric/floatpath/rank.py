@@ -12,8 +12,8 @@ about 1e-15 relative, so a genuinely dependent column stays 1e6 below the
 tolerance, and an independent one would have to be within 1e-9 of dependent
 (an ill-conditioned mechanism at the edge of a lock) to be mistaken.
 
-Columns are taken greedily in a given order (Gram-Schmidt, twice for
-stability), the same rule as the exact path's ``rref`` pivots, so the float
+Columns are taken greedily in a given order (distances from a Householder
+QR in that order), the same rule as the exact path's ``rref`` pivots, so the float
 path chooses the same coordinates.
 """
 
@@ -40,37 +40,25 @@ def equilibrated(a: np.ndarray) -> np.ndarray:
 def pivot_columns(a: np.ndarray, order: list[int] | None = None) -> list[int]:
     """Columns of ``a`` taken in ``order`` whenever they are independent of those taken.
 
-    Right-looking Gram-Schmidt: once a column is taken, every later column loses its
-    component along it (one rank-one update), so the next column taken is the first
-    later one whose remainder is above ``RTOL`` times its own length -- the greedy rule
-    in ``len(chosen)`` array operations instead of one loop step per column.  The taken
-    column is orthogonalised once more against the basis (twice is enough)."""
+    With the columns in that order, a Householder QR without pivoting gives, while the
+    columns before ``k`` are independent, ``|R[k, k]|`` = the distance of column ``k``
+    from their span.  So the columns are taken up to the first one whose distance is
+    at most ``RTOL`` times its length; that one is dropped and the QR repeated on the
+    columns taken and those after it (one LAPACK call per dependent column met, not a
+    loop step per column)."""
     a = equilibrated(a)
-    m, n = a.shape
-    order = list(range(n)) if order is None else list(order)
-    if not order or m == 0:
-        return []
-    W = a[:, order]
-    tol = RTOL * np.linalg.norm(W, axis=0)
-    basis = np.zeros((m, min(m, len(order))))
+    m = a.shape[0]
+    pending = list(range(a.shape[1])) if order is None else list(order)
+    tol = RTOL * np.linalg.norm(a, axis=0)
     chosen: list[int] = []
-    start = 0
-    while len(chosen) < m and start < len(order):
-        rest = W[:, start:]
-        big = np.flatnonzero((np.linalg.norm(rest, axis=0) > tol[start:]) & (tol[start:] > 0))
-        if not big.size:
+    while pending and len(chosen) < m:
+        d = np.abs(np.diagonal(np.linalg.qr(a[:, chosen + pending], mode="r")))[len(chosen):]
+        bad = np.flatnonzero(d <= tol[pending[: d.size]])
+        if not bad.size:
+            chosen += pending[: d.size]
             break
-        k = start + int(big[0])
-        q = basis[:, : len(chosen)]
-        col = W[:, k] - q @ (q.T @ W[:, k])
-        nr = float(np.linalg.norm(col))
-        start = k + 1
-        if nr <= tol[k]:
-            continue
-        col /= nr
-        basis[:, len(chosen)] = col
-        chosen.append(order[k])
-        W[:, start:] -= np.outer(col, col @ W[:, start:])
+        chosen += pending[: bad[0]]
+        pending = pending[bad[0] + 1 :]
     return chosen
 
 
