@@ -11,6 +11,7 @@ algebra to plain NumPy products.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -24,7 +25,7 @@ from .contributions import Fallback, geometry, twin_records
 __all__ = ["FloatAssembly", "FloatItem", "as_float", "float_assembly"]
 
 
-def as_float(m) -> np.ndarray:
+def as_float(m: Any) -> np.ndarray:
     """A SymPy matrix (or number) of numbers as a float array."""
     if isinstance(m, np.ndarray):
         return m
@@ -47,7 +48,7 @@ class NotANumber(TypeError):
     """An entry holds a symbol: the float path needs numbers."""
 
 
-def _number(e) -> float:
+def _number(e: Any) -> float:
     try:
         return float(e)
     except TypeError:
@@ -59,13 +60,13 @@ def _number(e) -> float:
 class FloatItem:
     """One placed contribution: its rows over ``p`` and the velocity rows on ``p``."""
 
-    placed: object
+    placed: Any
     rows: np.ndarray
     vrows: np.ndarray | None = None
     bodies: tuple[int, ...] = ()
 
     @property
-    def record(self):
+    def record(self) -> Any:
         return self.placed.record
 
     @property
@@ -118,8 +119,8 @@ def _rows(blocks: dict, nrows: int, n: int) -> np.ndarray:
     return out
 
 
-def _velocity_rows(fa: FloatAssembly, kin: list, bodies, relative, rows: np.ndarray,
-                   convention: str):
+def _velocity_rows(fa: FloatAssembly, kin: list, bodies: Any, relative: Any, rows: np.ndarray,
+                   convention: str) -> np.ndarray | None:
     """:func:`symeom.symbolic.assembly.velocity_rows` over ``p`` in floats (None: zero)."""
     asm = fa.asm
     if convention == "eom":
@@ -157,7 +158,7 @@ _KINDS = {"constraint": "constraints", "nonholonomic": "nonholonomic", "elastic"
           "input": "inputs", "output": "outputs"}
 
 
-def float_assembly(system, convention: str) -> FloatAssembly:
+def float_assembly(system: Any, convention: str) -> FloatAssembly:
     """The system's contributions as float arrays over the body coordinates.
 
     The common items give them in floats (:mod:`.contributions`); every other item
@@ -184,7 +185,7 @@ def float_assembly(system, convention: str) -> FloatAssembly:
     kin: list = [None] * nb
     placed: list = []  # (kind, placed, blocks by index, relative)
 
-    def inertia(k, ms, mo, v):
+    def inertia(k: int, ms: Any, mo: Any, v: Any) -> None:
         sl = slice(6 * k, 6 * k + 6)
         mass[sl, sl], damping[sl, sl], stiffness[sl, sl] = ms, ms @ v + mo, mo @ v
         kin[k] = v if np.any(v) else None
@@ -197,19 +198,19 @@ def float_assembly(system, convention: str) -> FloatAssembly:
         if recs is not None:
             for rec in recs:
                 if rec.kind == "inertia":
-                    inertia(asm.index(item.name), rec.mass, rec.momentum, rec.kinematics)
+                    inertia(asm.body_index(item.name), rec.mass, rec.momentum, rec.kinematics)
                     continue
                 if rec.kind == "load":  # force in ``mass``, blocks in ``stiffness``
-                    k = asm.index(item.body)
+                    k = asm.body_index(item.body)
                     fa.load[6 * k : 6 * k + 6] += rec.mass
                     for i, j, blk in asm.square_blocks(rec.stiffness):
                         fa.load_stiffness[6 * i : 6 * i + 6, 6 * j : 6 * j + 6] += blk
                     continue
-                blocks = {}
+                blocks: dict[int, np.ndarray] = {}
                 for b, blk in rec.blocks.items():
-                    k = asm.index(b)
-                    if k is not None:
-                        blocks[k] = blocks[k] + blk if k in blocks else blk
+                    kb = asm.index(b)
+                    if kb is not None:
+                        blocks[kb] = blocks[kb] + blk if kb in blocks else blk
                 placed.append((_KINDS[rec.kind], _TwinPlaced(rec, item.name), blocks,
                                rec.nrows, rec.relative))
             continue
@@ -220,15 +221,15 @@ def float_assembly(system, convention: str) -> FloatAssembly:
                              "contributions(ctx) method)")
         for rec in contribute(ctx):
             if isinstance(rec, Inertia):
-                inertia(asm.index(rec.body.name), *(as_float(m) for m in
+                inertia(asm.body_index(rec.body.name), *(as_float(m) for m in
                                                    (rec.mass, rec.momentum, rec.kinematics)))
             elif isinstance(rec, StaticLoad):
-                k = asm.index(rec.body)
+                k = asm.body_index(rec.body)
                 fa.load[6 * k : 6 * k + 6] += as_float(rec.force)[:, 0]
                 for i, j, blk in asm.square_blocks(rec.stiffness):
                     fa.load_stiffness[6 * i : 6 * i + 6, 6 * j : 6 * j + 6] += as_float(blk)
             elif isinstance(rec, Constraint | Elastic | Input | Output):
-                pl = Placed(rec, asm.blocks_of(rec.rows), rec.rows.nrows)
+                pl: Any = Placed(rec, asm.blocks_of(rec.rows), rec.rows.nrows)
                 kind = ("inputs" if isinstance(rec, Input) else "outputs"
                         if isinstance(rec, Output) else "elastic" if isinstance(rec, Elastic)
                         else "constraints" if rec.holonomic else "nonholonomic")
@@ -247,5 +248,5 @@ def float_assembly(system, convention: str) -> FloatAssembly:
     return fa
 
 
-def _vec3(m) -> np.ndarray:
+def _vec3(m: Any) -> np.ndarray:
     return as_float(m).reshape(3)

@@ -20,7 +20,9 @@ every example.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -44,7 +46,7 @@ class FloatRecord:
     blocks: dict = field(default_factory=dict)  # body name -> nrows x 6
     relative: tuple | None = None
     hessian: object = None
-    stiffness: np.ndarray | None = None
+    stiffness: Any = None  # elastic: ndarray; load: the (row, column, block) triples
     damping: np.ndarray | None = None
     inertance: np.ndarray | None = None
     known: dict = field(default_factory=dict)
@@ -64,24 +66,37 @@ class FloatRecord:
         return next(iter(self.blocks.values())).shape[0] if self.blocks else 0
 
 
-def _skew(v) -> np.ndarray:
+class FloatHessian:
+    """An item's Hessian ``lam -> [(row body, column body, 6x6 float block)]`` built here
+    (:func:`.hessians.float_hessian` calls it as it is)."""
+
+    float_blocks = True
+
+    def __init__(self, blocks: Callable[[np.ndarray], list[tuple[str, str, np.ndarray]]]):
+        self.blocks = blocks
+
+    def __call__(self, lam: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
+        return self.blocks(lam)
+
+
+def _skew(v: Any) -> np.ndarray:
     x, y, z = v
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
-def _vec(m, as_float) -> np.ndarray:
+def _vec(m: Any, as_float: Callable[[Any], np.ndarray]) -> np.ndarray:
     return as_float(m).reshape(-1)
 
 
 class _Geometry:
     """Body locations and spins in floats, by name (ground at the origin)."""
 
-    def __init__(self, bodies, as_float, ctx=None):
+    def __init__(self, bodies: Any, as_float: Callable[[Any], np.ndarray], ctx: Any = None) -> None:
         self.f = as_float
         self.ctx = ctx
-        self.loc = {GROUND: np.zeros(3)}
-        self.spins = {GROUND: False}
-        self.omega = {GROUND: np.zeros(3)}
+        self.loc: dict[str, np.ndarray] = {GROUND: np.zeros(3)}
+        self.spins: dict[str, bool] = {GROUND: False}
+        self.omega: dict[str, np.ndarray] = {GROUND: np.zeros(3)}
         for b in bodies:
             self.loc[b.name] = _vec(b.location, as_float)
             self.omega[b.name] = _vec(b.angular_velocity, as_float)
@@ -96,7 +111,7 @@ class _Geometry:
         return self.loc[body]
 
 
-def _unit_axis(axis, geo) -> np.ndarray:
+def _unit_axis(axis: Any, geo: _Geometry) -> np.ndarray:
     if axis is None:
         raise Fallback
     a = _vec(axis, geo.f)
@@ -125,7 +140,7 @@ def _perpendicular_basis(unit: np.ndarray) -> np.ndarray:
     return np.column_stack([n1, np.cross(unit, n1)])
 
 
-def _direction_rows(count: int, unit) -> np.ndarray:
+def _direction_rows(count: int, unit: Any) -> np.ndarray:
     if count == 3:
         return np.eye(3)
     if count == 0:
@@ -135,13 +150,15 @@ def _direction_rows(count: int, unit) -> np.ndarray:
     return _perpendicular_basis(unit).T
 
 
-def _point_rows(geo, bodies, points, bf, bm) -> tuple[dict, tuple]:
+def _point_rows(geo: _Geometry, bodies: tuple[str, str], points: tuple[np.ndarray, np.ndarray],
+                bf: np.ndarray, bm: np.ndarray) -> tuple[dict[str, np.ndarray], tuple]:
     """Rows of the relative motion of two attachment points (``point_rows``)."""
     b1, b2 = bodies
     if b1 == b2:
         raise Fallback
     nf, nm = bf.shape[0], bm.shape[0]
-    blocks, radii = {}, []
+    blocks: dict[str, np.ndarray] = {}
+    radii = []
     for sign, b, point in ((1.0, b1, points[0]), (-1.0, b2, points[1])):
         r = point - geo.location(b)
         radii.append(r)
@@ -155,19 +172,20 @@ def _point_rows(geo, bodies, points, bf, bm) -> tuple[dict, tuple]:
     return blocks, tuple(radii)
 
 
-def _point_hessian(b1, b2, forces, moments, bf, bm, unit, radii, rolling_axis=None):
+def _point_hessian(b1: str, b2: str, forces: int, moments: int, bf: np.ndarray, bm: np.ndarray,
+                   unit: Any, radii: tuple, rolling_axis: Any = None) -> FloatHessian:
     rolling = rolling_axis is not None and np.any(rolling_axis)
     b3 = b2 if (moments < 2 and forces in (1, 2) and not rolling) else GROUND
 
-    def blocks(lam):
+    def blocks(lam: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
         if not np.any(lam):
             return []
         ff = _skew(bf.T @ lam[:forces] if forces else np.zeros(3))
         mmt = bm.T @ lam[forces:] if moments else np.zeros(3)
         ff1, ff2 = _skew(radii[0]) @ ff, _skew(radii[1]) @ ff
-        out = []
+        out: list[tuple[str, str, np.ndarray]] = []
 
-        def add(rb, rp, cb, cp, m):
+        def add(rb: str, rp: int, cb: str, cp: int, m: np.ndarray) -> None:
             blk = np.zeros((6, 6))
             blk[3 * rp : 3 * rp + 3, 3 * cp : 3 * cp + 3] = m
             out.append((rb, cb, blk))
@@ -192,16 +210,16 @@ def _point_hessian(b1, b2, forces, moments, bf, bm, unit, radii, rolling_axis=No
                 add(rb, 1, cb, 1, s * f3)
         return out
 
-    blocks.float_blocks = True
-    return blocks
+    return FloatHessian(blocks)
 
 
-def _line_hessian(b1, b2, unit, radii, length):
+def _line_hessian(b1: str, b2: str, unit: np.ndarray, radii: tuple, length: float
+                  ) -> FloatHessian:
     su = _skew(unit)
     t1 = np.hstack([-su, su @ _skew(radii[0])])
     t2 = np.hstack([su, -su @ _skew(radii[1])])
 
-    def blocks(lam):
+    def blocks(lam: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
         P = float(lam[0])
         if P == 0:
             return []
@@ -215,11 +233,10 @@ def _line_hessian(b1, b2, unit, radii, length):
             out.append((b, b, rot))
         return out
 
-    blocks.float_blocks = True
-    return blocks
+    return FloatHessian(blocks)
 
 
-def _point_item(item, geo):
+def _point_item(item: Any, geo: _Geometry) -> list[FloatRecord]:
     kind = type(item).__name__
     rolling_axis = getattr(item, "rolling_axis", None)
     if rolling_axis is not None:
@@ -258,7 +275,7 @@ def _point_item(item, geo):
     return [FloatRecord("elastic", item, blocks, rel, hess, S, D, np.zeros((n, n)))]
 
 
-def _line_item(item, geo):
+def _line_item(item: Any, geo: _Geometry) -> list[FloatRecord]:
     kind = type(item).__name__
     p1, p2 = (_vec(p, geo.f) for p in item.locations)
     d = p2 - p1
@@ -303,7 +320,7 @@ def _steady_spin(J: np.ndarray, w: np.ndarray) -> bool:
     return bool(np.abs(across - (np.trace(across) / 2) * P).max() <= 1e-12 * size)
 
 
-def _body(item, geo):
+def _body(item: Any, geo: _Geometry) -> list[FloatRecord]:
     f = geo.f
     m = float(f(item.mass))
     ixx, iyy, izz = _vec(item.inertia, f)
@@ -323,7 +340,7 @@ def _body(item, geo):
     return [FloatRecord("inertia", item, mass=mass, momentum=momentum, kinematics=kin)]
 
 
-def _load(item, geo):
+def _load(item: Any, geo: _Geometry) -> list[FloatRecord]:
     """A dead load: the generalized force at the centre of mass and its stiffness."""
     f = geo.f
     geo.location(item.frame)
@@ -343,7 +360,7 @@ _TWINS = {"Body": _body, "Load": _load, "RigidPoint": _point_item, "FlexPoint": 
           "Actuator": _line_item, "Sensor": _line_item}
 
 
-def twin_records(item, geo) -> list[FloatRecord]:
+def twin_records(item: Any, geo: _Geometry) -> list[FloatRecord]:
     """The float contributions of ``item``; :class:`Fallback` if it needs its own."""
     twin = _TWINS.get(type(item).__name__)
     if twin is None or type(item).__module__.split(".")[:2] != ["symeom", "items"]:
@@ -354,6 +371,6 @@ def twin_records(item, geo) -> list[FloatRecord]:
         raise Fallback from None  # fields of other names or kinds: the item's own way
 
 
-def geometry(bodies, as_float, ctx) -> _Geometry:
+def geometry(bodies: Any, as_float: Callable[[Any], np.ndarray], ctx: Any) -> _Geometry:
     """Body locations and spins in floats, for :func:`twin_records`."""
     return _Geometry(bodies, as_float, ctx)

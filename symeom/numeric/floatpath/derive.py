@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import time
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -28,7 +29,7 @@ from ...symbolic.assembly import signal_name
 from ...symbolic.derivation import CONVENTIONS, _body_of, _speed_symbol, _unit_of
 from ...symbolic.nominal import describe_motion, follows_constraints, nominal_motion_error
 from ...symbolic.reduction import CoordinateSpec, default_preference, redundancy_message
-from .assembly import NotANumber, as_float, float_assembly
+from .assembly import FloatAssembly, NotANumber, as_float, float_assembly
 from .equations import NumericEquations
 from .rank import independent_rows, is_negligible, rank
 from .reduction import float_partition, select_speeds
@@ -37,7 +38,7 @@ from .statics import FloatStatics
 __all__ = ["derive_numeric"]
 
 
-def derive_numeric(system, convention: str = "consistent",
+def derive_numeric(system: Any, convention: str = "consistent",
                    coordinates: Sequence[CoordinateSpec] | str | None = None,
                    speeds: Sequence[CoordinateSpec] | None = None) -> NumericEquations:
     """Derive the linearized equations of motion of a numeric ``system`` in floating point.
@@ -77,7 +78,7 @@ def derive_numeric(system, convention: str = "consistent",
     return eqs
 
 
-def _check_nominal_motion(fa) -> None:
+def _check_nominal_motion(fa: FloatAssembly) -> None:
     """:func:`symeom.symbolic.nominal.check_nominal_motion` in floats: the constraint
     rows between two moving bodies applied to their nominal velocities vanish."""
     asm = fa.asm
@@ -100,7 +101,8 @@ def _check_nominal_motion(fa) -> None:
                                        [describe_motion(asm, b) for b in names], shown)
 
 
-def _derive(system, convention, coordinates, speeds) -> NumericEquations:
+def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] | str | None,
+            speeds: Sequence[CoordinateSpec] | None) -> NumericEquations:
     fa = float_assembly(system, convention)
     asm = fa.asm
     _check_nominal_motion(fa)
@@ -157,7 +159,7 @@ def _derive(system, convention, coordinates, speeds) -> NumericEquations:
         system=system, statics=statics)
 
 
-def _inputs(fa, T):
+def _inputs(fa: FloatAssembly, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     nq, nu = T.shape[1], len(fa.inputs)
     F, G = np.zeros((nq, nu)), np.zeros((nq, nu))
     for k, it in enumerate(fa.inputs):
@@ -167,7 +169,8 @@ def _inputs(fa, T):
     return F, G
 
 
-def _outputs(fa, T, R, S):
+def _outputs(fa: FloatAssembly, T: np.ndarray, R: np.ndarray, S: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     nq, nv = T.shape[1], S.shape[1]
     ny, nu = len(fa.outputs), len(fa.inputs)
     Cq, Cv, Ca, D = np.zeros((ny, nq)), np.zeros((ny, nv)), np.zeros((ny, nv)), np.zeros((ny, nu))
@@ -195,7 +198,9 @@ def _outputs(fa, T, R, S):
     return Cq, Cv, Ca, D
 
 
-def _nonholonomic(system, fa, T, q_names, speeds, M, C, K, F, G):
+def _nonholonomic(system: Any, fa: FloatAssembly, T: np.ndarray, q_names: list[str],
+                  speeds: Sequence[CoordinateSpec] | None, M: np.ndarray, C: np.ndarray,
+                  K: np.ndarray, F: np.ndarray, G: np.ndarray) -> tuple[Any, ...]:
     """``R, S, v_names`` of the independent speeds and the equations in them."""
     A = np.vstack([it.rows @ T for it in fa.nonholonomic])
     B = np.vstack([(it.vrows @ T) if it.vrows is not None else np.zeros((it.rows.shape[0],
@@ -236,7 +241,9 @@ def _nonholonomic(system, fa, T, q_names, speeds, M, C, K, F, G):
             S.T @ G)
 
 
-def _massless(M, C, K, F, G, names, nonholonomic, body_of):
+def _massless(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: np.ndarray,
+              names: list[str], nonholonomic: bool, body_of: Callable[[str], str | None]
+              ) -> tuple[Any, ...] | None:
     """The float form of :func:`symeom.symbolic.massless.eliminate_massless`: ``(q_names,
     v_names, P, R, S, M, C, K, F, G)`` or None."""
     scale = max(np.abs(M).max() if M.size else 0.0, 1e-300)
@@ -284,7 +291,8 @@ def _massless(M, C, K, F, G, names, nonholonomic, body_of):
                            "only: not supported; give them mass, or damping in every direction")
 
 
-def _check_mass(M, coordinates, body_of, massless) -> None:
+def _check_mass(M: np.ndarray, coordinates: list[str], body_of: Callable[[str], str | None],
+                massless: set[str]) -> None:
     """The exact path's :func:`~symeom.symbolic.reduction.check_mass`, with :mod:`.rank`."""
     if M.shape[0] == 0:
         raise NoDynamicsError(None, "the system has no degree of freedom")

@@ -14,6 +14,7 @@ compiled model.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -59,7 +60,7 @@ class NumericEquations:
     coordinate_units: list[str] = field(default_factory=list)
     speed: str | None = None
     system: object = field(default=None, repr=False, compare=False)
-    statics: object = field(default=None, repr=False, compare=False)
+    statics: Any = field(default=None, repr=False, compare=False)
     derivation_seconds: float = float("nan")
     parameters: list = field(default_factory=list)
 

@@ -12,6 +12,9 @@ against the exact path checks them on every loaded example.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 import sympy as sp
 
@@ -23,13 +26,14 @@ def _skew(v: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
-def _captured(fn) -> dict:
+def _captured(fn: Any) -> dict[str, Any]:
     cells = fn.__closure__ or ()
     return {name: cell.cell_contents for name, cell in zip(fn.__code__.co_freevars, cells,
                                                            strict=True)}
 
 
-def float_hessian(fn, lam: np.ndarray, as_float) -> list[tuple[str, str, np.ndarray]]:
+def float_hessian(fn: Any, lam: np.ndarray, as_float: Callable[[Any], np.ndarray]
+                  ) -> list[tuple[str, str, np.ndarray]]:
     """``fn(lam)`` as ``(row body, column body, 6x6 float block)`` triples."""
     if getattr(fn, "float_blocks", False):  # already in floats (.contributions)
         return fn(lam)
@@ -46,7 +50,8 @@ def float_hessian(fn, lam: np.ndarray, as_float) -> list[tuple[str, str, np.ndar
     return [(a, b, as_float(blk)) for a, b, blk in blocks]
 
 
-def _point(env: dict, lam: np.ndarray, as_float) -> list:
+def _point(env: dict[str, Any], lam: np.ndarray, as_float: Callable[[Any], np.ndarray]
+           ) -> list[tuple[str, str, np.ndarray]]:
     forces, moments = env["forces"], env["moments"]
     b1, b2, b3 = env["b1"], env["b2"], env["b3"]
     if not np.any(lam):
@@ -57,9 +62,9 @@ def _point(env: dict, lam: np.ndarray, as_float) -> list:
     mmt = bm.T @ lam[forces:] if moments else np.zeros(3)
     ff = _skew(frc)
     ff1, ff2 = _skew(r1) @ ff, _skew(r2) @ ff
-    out: list = []
+    out: list[tuple[str, str, np.ndarray]] = []
 
-    def add(rb, rpart, cb, cpart, m):
+    def add(rb: str, rpart: int, cb: str, cpart: int, m: np.ndarray) -> None:
         blk = np.zeros((6, 6))
         blk[3 * rpart : 3 * rpart + 3, 3 * cpart : 3 * cpart + 3] = m
         out.append((rb, cb, blk))
@@ -98,7 +103,8 @@ def _point(env: dict, lam: np.ndarray, as_float) -> list:
     return out
 
 
-def _line(env: dict, lam: np.ndarray, as_float) -> list:
+def _line(env: dict[str, Any], lam: np.ndarray, as_float: Callable[[Any], np.ndarray]
+          ) -> list[tuple[str, str, np.ndarray]]:
     P = float(lam[0])
     if P == 0:
         return []

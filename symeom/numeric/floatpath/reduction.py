@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -47,8 +48,8 @@ class FloatPartition:
         return len(self.names)
 
 
-def float_partition(fa, preference: list[int], chosen: Sequence[CoordinateSpec] | str | None
-                    = None) -> tuple[FloatPartition, list]:
+def float_partition(fa: Any, preference: list[int], chosen: Sequence[CoordinateSpec] | str | None
+                    = None) -> tuple[FloatPartition, list[Any]]:
     """Independent coordinates and ``T``; also the constraint rows dropped as redundant.
 
     Raises
@@ -85,7 +86,7 @@ def float_partition(fa, preference: list[int], chosen: Sequence[CoordinateSpec] 
                 None, f"{len(specs)} coordinates given, but the system has {dof} degrees of "
                       "freedom")
         T = _chosen_T(J, specs, members, groups, asm)
-        q_names = [spec_name(s) for s in chosen]
+        q_names = [spec_name(s) for s, _ in specs]
     else:
         rank_of = {c: k for k, c in enumerate(preference)}
         pref = sorted(range(n), key=lambda c: rank_of[c])
@@ -125,7 +126,8 @@ def _partition_T(J: np.ndarray, ind: list[int], dep: list[int], n: int) -> np.nd
     return T
 
 
-def _chosen_T(J, specs, members, groups, asm) -> np.ndarray:
+def _chosen_T(J: np.ndarray, specs: list[tuple[Any, dict]], members: dict[int, list[int]],
+              groups: UnionFind, asm: Any) -> np.ndarray:
     """``T`` of user-chosen coordinates (names or combinations), group by group."""
     n = J.shape[1]
     dof = n - J.shape[0]
@@ -153,7 +155,8 @@ def _chosen_T(J, specs, members, groups, asm) -> np.ndarray:
     return np.linalg.solve(full, rhs)
 
 
-def select_speeds(A: np.ndarray, names: list[str], chosen, what: str = "speed"
+def select_speeds(A: np.ndarray, names: list[str], chosen: Sequence[CoordinateSpec] | None,
+                  what: str = "speed"
                   ) -> tuple[np.ndarray, list[str]]:
     """``x = S v`` for the small dense system ``A x = 0`` (the nonholonomic speeds), as
     :func:`symeom.symbolic.reduction.partition_dense` with the natural preference."""

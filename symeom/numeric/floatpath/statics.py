@@ -14,6 +14,7 @@ branch).
 from __future__ import annotations
 
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -30,7 +31,7 @@ ZERO = 1e-9
 class FloatStatics:
     """The static problem of one float derivation (see the module docstring)."""
 
-    def __init__(self, fa, part, dropped: list):
+    def __init__(self, fa: Any, part: Any, dropped: list[Any]) -> None:
         self.fa, self.part = fa, part
         self.dropped = {(id(p), r) for p, r in dropped}
         self.asm = fa.asm
@@ -41,7 +42,7 @@ class FloatStatics:
             return False
         return all(v == 0 for it in self.fa.elastic for v in it.record.known.values())
 
-    def reduced_hessian(self, item, lam: np.ndarray) -> tuple[np.ndarray, float]:
+    def reduced_hessian(self, item: Any, lam: np.ndarray) -> tuple[np.ndarray, float]:
         """The item's tangent stiffness for reaction ``lam`` in ``q``, ``sum T_i^T H_ij T_j``
         over its body blocks, and the size of its terms (for zero tests)."""
         nq = self.part.nq
@@ -75,7 +76,7 @@ class FloatStatics:
         """Index of every body that some coordinate moves, by name."""
         return {b.name: k for k, b in enumerate(self.asm.bodies) if np.any(self._body_T[k])}
 
-    def survives(self, item) -> bool:
+    def survives(self, item: Any) -> bool:
         """Whether the item's Hessian is non-zero in ``q``.
 
         The Hessian is linear in the reaction, so it vanishes for every reaction exactly
@@ -91,7 +92,8 @@ class FloatStatics:
 
     # ------------------------------------------------------------ the elastic forces
     @cached_property
-    def _static_system(self):
+    def _static_system(self) -> tuple[dict[int, np.ndarray], list[tuple[Any, int]], np.ndarray,
+                                      np.ndarray]:
         T = self.part.T
         rhs = -(T.T @ self.fa.load)
         known, unknown = {}, []
@@ -129,7 +131,7 @@ class FloatStatics:
         if rank(np.column_stack([A, rhs])) > rank(A):
             self._unbalanced_part(A, rhs)
 
-    def _unbalanced_part(self, A, rhs) -> None:
+    def _unbalanced_part(self, A: np.ndarray, rhs: np.ndarray) -> None:
         x, *_ = np.linalg.lstsq(A, rhs, rcond=None)
         self._unbalanced(rhs - A @ x, np.abs(rhs).max())
 
