@@ -83,6 +83,20 @@ def _block(rows: list[list[np.ndarray]]) -> np.ndarray:
     )
 
 
+def _singular_scaled(M: np.ndarray) -> np.ndarray:
+    """Where ``M (..., n, n)`` is singular to rounding once scaled to a unit diagonal
+    (``D M D``, ``D = diag(M)^-1/2``: the units of the coordinates do not matter, so a
+    1e-160 kg body beside a 1 kg one is regular); a zero or negative diagonal entry is
+    singular.  Boolean array of the batch shape."""
+    with np.errstate(all="ignore"):
+        d = np.diagonal(M, axis1=-2, axis2=-1)
+        ok = np.all(d > 0, axis=-1) & np.isfinite(M).all(axis=(-2, -1))
+        s = 1.0 / np.sqrt(np.where(d > 0, d, 1.0))
+        scaled = np.where(ok[..., None, None], M * s[..., :, None] * s[..., None, :], 0.0)
+        sv = np.linalg.svd(scaled, compute_uv=False)
+        return ~(ok & (sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+
+
 def _split_columns(X: np.ndarray, widths: list[int]) -> list[np.ndarray]:
     """``X (..., n, sum(widths))`` cut into column blocks of the given widths."""
     out, start = [], 0
@@ -142,6 +156,8 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             low, high = ev[..., 0], np.abs(ev).max(axis=-1)
             negative = low < -1e-10 * high
             singular = ~negative & (low <= high * n * np.finfo(float).eps)
+            if singular.any():  # or only badly scaled (a 1e-160 kg body beside a 1 kg one)
+                singular &= _singular_scaled(sym)
         else:  # not a mass matrix of symeom's; only regularity can be tested
             sv = np.linalg.svd(safe, compute_uv=False)
             low, negative = sv[..., -1], np.zeros(code.shape, bool)
@@ -419,8 +435,7 @@ class _NumericCore:
         (say) too large for double precision although ``M`` itself is regular."""
         with np.errstate(all="ignore"):
             sv = np.linalg.svd(M, compute_uv=False)
-        regular = np.isfinite(sv).all() and bool(
-            np.all(sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+        regular = np.isfinite(sv).all() and bool(np.all(~_singular_scaled(M)))
         if not (regular and np.isfinite(B).all()):
             return self._error(SingularMassError, self._singular_message(M, values))
         at = self._point(values, self._depends["M"], M.shape[:-2],
@@ -433,9 +448,7 @@ class _NumericCore:
             "point (rescale the units), the symbolic equations are exact"))
 
     def _singular_message(self, M: np.ndarray, values: list[np.ndarray]) -> str:
-        with np.errstate(all="ignore"):
-            smallest = np.linalg.svd(M, compute_uv=False)
-        bad = ~(smallest[..., -1] > smallest[..., 0] * M.shape[-1] * np.finfo(float).eps)
+        bad = _singular_scaled(M)
         index = tuple(np.argwhere(bad)[0]) if bad.any() else tuple(0 for _ in M.shape[:-2])
         return "mass matrix M is singular at " + self._point(
             values, self._depends["M"], M.shape[:-2], index

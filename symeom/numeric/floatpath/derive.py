@@ -111,6 +111,9 @@ def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] 
     M = T.T @ fa.mass @ T
     C = T.T @ fa.damping @ T
     K = T.T @ (fa.stiffness + fa.load_stiffness) @ T
+    # the size of the terms each entry of M is summed from: a mass is a rounding of zero
+    # only relative to them (a 1e-14 kg body next to a 1 kg one is a body with mass)
+    M_terms = np.abs(T).T @ np.abs(fa.mass) @ np.abs(T)
     for it in fa.elastic:
         rec = it.record
         H = it.rows @ T
@@ -119,6 +122,8 @@ def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] 
         K += H.T @ S @ H
         C += H.T @ D @ H
         M += H.T @ Mi @ H
+        if np.any(Mi):
+            M_terms += np.abs(H).T @ np.abs(Mi) @ np.abs(H)
         if Hv is not None:
             K += H.T @ D @ Hv
             C += H.T @ Mi @ Hv
@@ -129,15 +134,17 @@ def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] 
     body_of = lambda c: _body_of(asm, c)  # noqa: E731
     massless = {b.name for b in asm.bodies if b.mass == 0}
     q_names = part.names
-    quasi = _massless(M, C, K, F, G, q_names, bool(fa.nonholonomic), body_of)
+    quasi = _massless(M, M_terms, C, K, F, G, q_names, bool(fa.nonholonomic), body_of)
     if quasi is not None:
-        q_names, v_names, P, R, S, M, C, K, F, G = quasi
+        q_names, v_names, P, R, S, M, C, K, F, G, Hu = quasi
         _check_mass(M, [v[: -len("_dot")] for v in v_names], body_of, massless)
         if P.shape[0] == P.shape[1]:
             R_all, S_all = R, S
         else:
             R_all, S_all = np.zeros((P.shape[0], P.shape[0])), P
         Cq, Cv, Ca, Dm = _outputs(fa, T, R_all, S_all)
+        if Hu is not None:
+            Dm = Dm + _static_feedthrough(fa, T, Hu, Cq)
         Cq = Cq @ P
     else:
         _check_mass(M, q_names, body_of, massless)
@@ -241,30 +248,87 @@ def _nonholonomic(system: Any, fa: FloatAssembly, T: np.ndarray, q_names: list[s
             S.T @ G)
 
 
-def _massless(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: np.ndarray,
-              names: list[str], nonholonomic: bool, body_of: Callable[[str], str | None]
-              ) -> tuple[Any, ...] | None:
+def _static_feedthrough(fa: FloatAssembly, T: np.ndarray, Hu: np.ndarray, Cq_all: np.ndarray
+                        ) -> np.ndarray:
+    """``D`` of the outputs from the static deflection ``q_all = P q + Hu u`` of a massless
+    coordinate an input acts on (the exact path's ``_static_feedthrough``)."""
+    _, Cv, Ca, _ = _outputs(fa, T, np.zeros((Hu.shape[0], Hu.shape[0])), Hu)
+    out_size = max(float(np.abs(Cq_all).max(initial=0.0)), float(np.abs(Cv).max(initial=0.0)),
+                   float(np.abs(Ca).max(initial=0.0)))
+    size = out_size * float(np.abs(Hu).max(initial=0.0))
+    for i, it in enumerate(fa.outputs):
+        if not (is_negligible(Cv[i], size) and is_negligible(Ca[i], size)):
+            raise ModelError(it.name, "reads the rate of a massless coordinate that an input "
+                                      "moves directly (it would need the input's rate): read "
+                                      "a position there, or give the body mass")
+    return Cq_all @ Hu
+
+
+def _refuse_all_massless(C: np.ndarray, K: np.ndarray, names: list[str],
+                         body_of: Callable[[str], str | None]) -> None:
+    """The exact path's refusal of a system in which no coordinate has mass, in floats."""
+    free = [names[i] for i in range(C.shape[0]) if not np.any(C[i]) and not np.any(K[i])]
+    if free:
+        raise UnderconstrainedError(
+            body_of(free[0]), f"massless body with coordinate '{free[0]}' that neither the "
+                              "constraints nor any stiffness or damping determine: "
+                              "constrain it, or give it mass")
+    label = ", ".join(repr(n) for n in names)
+    if rank(C) == C.shape[0]:
+        raise NoDynamicsError(None, f"no coordinate has mass ({label}): with its damping this "
+                                    "is a first-order system C q' + K q = F u, with no "
+                                    "second-order part; symeom's equations M v' + C v + K q "
+                                    "need at least one coordinate with mass: give a body mass "
+                                    "(or an inerter)")
+    if np.any(K):
+        raise NoDynamicsError(None, f"no coordinate has mass ({label}) and not all are damped: "
+                                    "the system is static (K q = F u) or partly first-order, "
+                                    "with nothing to accelerate: give a body mass")
+    raise NoDynamicsError(None, "the system has no mass: nothing to accelerate")
+
+
+def _massless(M: np.ndarray, M_terms: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray,
+              G: np.ndarray, names: list[str], nonholonomic: bool,
+              body_of: Callable[[str], str | None]) -> tuple[Any, ...] | None:
     """The float form of :func:`symeom.symbolic.massless.eliminate_massless`: ``(q_names,
-    v_names, P, R, S, M, C, K, F, G)`` or None."""
-    scale = max(np.abs(M).max() if M.size else 0.0, 1e-300)
-    Z = [i for i in range(M.shape[0])
-         if is_negligible(M[i], scale) and is_negligible(M[:, i], scale)]
-    if not Z or len(Z) == M.shape[0]:
+    v_names, P, R, S, M, C, K, F, G, Hu)`` or None (``Hu``: the static deflection of
+    condensed coordinates by the inputs, ``q_all = P q + Hu u``, or None).
+
+    A coordinate is massless when its row and column of ``M`` are zero to rounding
+    relative to the terms they were summed from (``M_terms``, the same sums of absolute
+    values), so that a small mass is a mass, whatever the other bodies weigh."""
+    def negligible(i: int) -> bool:
+        size = max(float(M_terms[i].max(initial=0.0)), float(M_terms[:, i].max(initial=0.0)))
+        return size == 0.0 or (is_negligible(M[i], size) and is_negligible(M[:, i], size))
+
+    Z = [i for i in range(M.shape[0]) if negligible(i)]
+    if not Z:
         return None
+    if len(Z) == M.shape[0]:
+        _refuse_all_massless(C, K, names, body_of)
     X = [i for i in range(M.shape[0]) if i not in Z]
     label = ", ".join(repr(names[i]) for i in Z)
     if nonholonomic:
         raise ModelError(None, f"massless coordinate(s) {label} together with nonholonomic "
                                "constraints are not supported: give the body a mass, or "
                                "constrain the coordinate")
-    fscale = max(np.abs(np.hstack([F, G])).max() if F.size else 0.0, 1e-300)
-    if not is_negligible(np.hstack([F[Z], G[Z]]), fscale):
-        raise ModelError(None, f"an input acts directly on the massless coordinate(s) {label}: "
-                               "not supported; move the actuator to a body with mass")
+    fscale = max(float(np.abs(np.hstack([F, G])).max(initial=0.0)), 1e-300)
+    forced = not is_negligible(F[Z], fscale)
+    if not is_negligible(G[Z], fscale):
+        raise ModelError(None, f"the rate of an input acts directly on the massless "
+                               f"coordinate(s) {label} (an inerter or damper actuator): its "
+                               "motion would follow the input's rate; not supported: move "
+                               "the actuator to a body with mass")
     n = M.shape[0]
     Czz = C[np.ix_(Z, Z)]
-    cscale = max(np.abs(C).max() if C.size else 0.0, 1e-300)
+    cscale = max(float(np.abs(C).max(initial=0.0)), 1e-300)
     if Czz.size and rank(Czz) == len(Z):
+        if forced:
+            raise ModelError(None, f"an input acts directly on the damped massless "
+                                   f"coordinate(s) {label}: that makes them first-order "
+                                   "coordinates driven by the input (z' = ... + u), which "
+                                   "the kinematic form q' = R q + S v cannot express; move "
+                                   "the actuator to a body with mass, or give them mass")
         sol = np.linalg.solve(Czz, -np.hstack([C[np.ix_(Z, X)], K[Z]]))
         Sz, Rz = sol[:, : len(X)], sol[:, len(X):]
         R, S = np.zeros((n, n)), np.zeros((n, len(X)))
@@ -272,7 +336,7 @@ def _massless(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: np.
         R[Z], S[Z] = Rz, Sz
         Cxz = C[np.ix_(X, Z)]
         return (list(names), [f"{names[i]}_dot" for i in X], np.eye(n), R, S,
-                M[np.ix_(X, X)], C[np.ix_(X, X)] + Cxz @ Sz, K[X] + Cxz @ Rz, F[X], G[X])
+                M[np.ix_(X, X)], C[np.ix_(X, X)] + Cxz @ Sz, K[X] + Cxz @ Rz, F[X], G[X], None)
     if is_negligible(C[Z], cscale) and is_negligible(C[:, Z], cscale):
         Kzz = K[np.ix_(Z, Z)]
         if rank(Kzz) < len(Z):
@@ -283,10 +347,17 @@ def _massless(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: np.
                                   "constrain it, or give it mass")
         P = np.zeros((n, len(X)))
         P[X, np.arange(len(X))] = 1.0
-        P[Z] = np.linalg.solve(Kzz, -K[np.ix_(Z, X)])
+        sol = np.linalg.solve(Kzz, np.hstack([-K[np.ix_(Z, X)], F[Z]]))
+        P[Z] = sol[:, : len(X)]
+        Hu = None
+        Fx = P.T @ F
+        if forced:  # q_all = P q + Hu u: the bodies feel F_x - K_xz Kzz^-1 F_z
+            Hu = np.zeros((n, F.shape[1]))
+            Hu[Z] = sol[:, len(X):]
+            Fx = F[X] - K[np.ix_(X, Z)] @ Hu[Z]
         return ([names[i] for i in X], [f"{names[i]}_dot" for i in X], P,
                 np.zeros((len(X), len(X))), np.eye(len(X)), P.T @ M @ P, P.T @ C @ P,
-                P.T @ K @ P, P.T @ F, P.T @ G)
+                P.T @ K @ P, Fx, P.T @ G, Hu)
     raise ModelError(None, f"the massless coordinate(s) {label} are damped in some directions "
                            "only: not supported; give them mass, or damping in every direction")
 
