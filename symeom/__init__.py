@@ -92,7 +92,7 @@ from .model_contract import (
     model,
     model_equations,
 )
-from .numeric import NumericEquations, derive_numeric
+from .numeric import NumericEquations, derive_float_coefficients, derive_numeric
 from .parameters import Parameter, ParameterSet
 from .symbolic import Equations, System, derive, mirror
 
@@ -165,6 +165,7 @@ __all__ = [
     "critical_speed",
     "dc_gain",
     "derive",
+    "derive_float_coefficients",
     "derive_numeric",
     "frequency_response",
     "hankel_singular_values",

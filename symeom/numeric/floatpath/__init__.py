@@ -9,5 +9,6 @@ symbols, and returns :class:`NumericEquations` (float matrices, immediate
 from .derive import derive_numeric
 from .equations import NumericEquations
 from .rank import RTOL
+from .sampled import derive_float_coefficients
 
-__all__ = ["RTOL", "NumericEquations", "derive_numeric"]
+__all__ = ["RTOL", "NumericEquations", "derive_float_coefficients", "derive_numeric"]
