@@ -362,6 +362,20 @@ def _real_values(given: Any) -> tuple[np.ndarray | None, str]:
     return value.astype(float, copy=False), ""
 
 
+def _singular_scaled(M: np.ndarray) -> np.ndarray:
+    """Where ``M (..., n, n)`` is singular to rounding once scaled to a unit diagonal
+    (``D M D``, ``D = diag(M)^-1/2``: the units of the coordinates do not matter, so a
+    1e-160 kg body beside a 1 kg one is regular); a zero or negative diagonal entry is
+    singular.  Boolean array of the batch shape."""
+    with np.errstate(all="ignore"):
+        d = np.diagonal(M, axis1=-2, axis2=-1)
+        ok = np.all(d > 0, axis=-1) & np.isfinite(M).all(axis=(-2, -1))
+        s = 1.0 / np.sqrt(np.where(d > 0, d, 1.0))
+        scaled = np.where(ok[..., None, None], M * s[..., :, None] * s[..., None, :], 0.0)
+        sv = np.linalg.svd(scaled, compute_uv=False)
+        return ~(ok & (sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+
+
 def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per point of the mass matrices ``M (..., n, n)``: 0 fine, 1 not finite, 2 not positive
     semi-definite, 3 singular; and the smallest eigenvalue of the symmetric part."""
@@ -380,6 +394,8 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             low, high = ev[..., 0], np.abs(ev).max(axis=-1)
             negative = low < -1e-10 * high
             singular = ~negative & (low <= high * n * np.finfo(float).eps)
+            if singular.any():  # or only badly scaled (a 1e-160 kg body beside a 1 kg one)
+                singular &= _singular_scaled(sym)
         else:  # not a mass matrix of symeom's; only regularity can be tested
             sv = np.linalg.svd(safe, compute_uv=False)
             low, negative = sv[..., -1], np.zeros(code.shape, bool)
@@ -656,8 +672,7 @@ class _NumericCore:
         (say) too large for double precision although ``M`` itself is regular."""
         with np.errstate(all="ignore"):
             sv = np.linalg.svd(M, compute_uv=False)
-        regular = np.isfinite(sv).all() and bool(
-            np.all(sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+        regular = np.isfinite(sv).all() and bool(np.all(~_singular_scaled(M)))
         if not (regular and np.isfinite(B).all()):
             return self._error(SingularMassError, self._singular_message(M, values))
         at = self._point(values, self._depends["M"], M.shape[:-2],
@@ -670,9 +685,7 @@ class _NumericCore:
             "point (rescale the units), the symbolic equations are exact"))
 
     def _singular_message(self, M: np.ndarray, values: list[np.ndarray]) -> str:
-        with np.errstate(all="ignore"):
-            smallest = np.linalg.svd(M, compute_uv=False)
-        bad = ~(smallest[..., -1] > smallest[..., 0] * M.shape[-1] * np.finfo(float).eps)
+        bad = _singular_scaled(M)
         index = tuple(np.argwhere(bad)[0]) if bad.any() else tuple(0 for _ in M.shape[:-2])
         return "mass matrix M is singular at " + self._point(
             values, self._depends["M"], M.shape[:-2], index
@@ -893,18 +906,38 @@ class NumericModel(_NumericCore):
         general path then names the problem.
         """
         with np.errstate(all="ignore"):
-            mats = self._select(self._evaluate(values))
+            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
             M = mats.M
             nv = M.shape[0]
             M_inv = self._constant_mass_inverse(M) if nv else None
             if nv and M_inv is None and not _positive_definite(M):
                 return None
-            rhs = self._mass_rhs(mats)
-            stacked = np.hstack(rhs)
+            has_g = "G" not in self._zero
+            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
+                                [mats.K, mats.C, mats.F])
             X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            A, B, C, D = self._assemble(mats, _split_columns(X, [r.shape[1] for r in rhs]))
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows here
-            if not all(np.isfinite(m).all() for m in (A, B, C, D)):
+            # _assemble's blocks, written in place (a point needs no broadcasting)
+            nq, nu = mats.R.shape[1], mats.F.shape[1]
+            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
+            A = np.empty((nq + nv, nq + nv))
+            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
+            np.negative(MK, out=A[nq:, :nq])
+            np.negative(MC, out=A[nq:, nq:])
+            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
+            if "Ca" not in self._zero:
+                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
+            B = np.zeros((nq + nv, nu))
+            if has_g:
+                MG = X[:, nq + nv + nu :]
+                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
+                D = D + Cv @ MG
+            else:
+                B[nq:] = MF
+            C = np.empty((Cq.shape[0], nq + nv))
+            C[:, :nq], C[:, nq:] = Cq, Cv
+            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
+            # sum (which may also overflow for finite entries: the general path decides)
+            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
                 return None
             return StateSpaceMatrices(A, B, C, D)
 

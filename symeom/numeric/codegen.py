@@ -51,6 +51,7 @@ from ._evaluation import (
     _mass_problems,
     _NumericCore,
     _real_values,
+    _singular_scaled,
     _sort_eigenvalues,
     _split_columns,
 )
@@ -87,6 +88,7 @@ _RUNTIME = (
     _eigvals_deflated,
     _split_columns,
     _real_values,
+    _singular_scaled,
     _mass_problems,
     _NumericCore,
     ModelSpec,

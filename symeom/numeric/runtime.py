@@ -44,7 +44,6 @@ from ._evaluation import (
     _block,
     _NumericCore,
     _sort_eigenvalues,
-    _split_columns,
 )
 from .eigen import _eigvals_deflated
 
@@ -278,18 +277,38 @@ class NumericModel(_NumericCore):
         general path then names the problem.
         """
         with np.errstate(all="ignore"):
-            mats = self._select(self._evaluate(values))
+            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
             M = mats.M
             nv = M.shape[0]
             M_inv = self._constant_mass_inverse(M) if nv else None
             if nv and M_inv is None and not _positive_definite(M):
                 return None
-            rhs = self._mass_rhs(mats)
-            stacked = np.hstack(rhs)
+            has_g = "G" not in self._zero
+            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
+                                [mats.K, mats.C, mats.F])
             X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            A, B, C, D = self._assemble(mats, _split_columns(X, [r.shape[1] for r in rhs]))
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows here
-            if not all(np.isfinite(m).all() for m in (A, B, C, D)):
+            # _assemble's blocks, written in place (a point needs no broadcasting)
+            nq, nu = mats.R.shape[1], mats.F.shape[1]
+            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
+            A = np.empty((nq + nv, nq + nv))
+            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
+            np.negative(MK, out=A[nq:, :nq])
+            np.negative(MC, out=A[nq:, nq:])
+            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
+            if "Ca" not in self._zero:
+                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
+            B = np.zeros((nq + nv, nu))
+            if has_g:
+                MG = X[:, nq + nv + nu :]
+                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
+                D = D + Cv @ MG
+            else:
+                B[nq:] = MF
+            C = np.empty((Cq.shape[0], nq + nv))
+            C[:, :nq], C[:, nq:] = Cq, Cv
+            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
+            # sum (which may also overflow for finite entries: the general path decides)
+            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
                 return None
             return StateSpaceMatrices(A, B, C, D)
 
