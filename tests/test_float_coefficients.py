@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 import sympy as sp
 
-from symeom import Body, RigidPoint, Spring, System, derive
+from symeom import Body, Parameter, RigidPoint, Spring, System, derive
 from symeom.models.eom_examples.bicycle_rider import bicycle_rider
 from symeom.models.eom_examples.yaw_plane import yaw_plane
 from symeom.numeric import MATRIX_NAMES, derive_float_coefficients, derive_numeric
@@ -87,3 +87,16 @@ def test_without_symbols_the_float_path_matrices():
     numeric = derive_numeric(yaw_plane(symbolic=()))
     for name in MATRIX_NAMES:
         np.testing.assert_array_equal(_at(getattr(floats, name), {}), getattr(numeric, name))
+
+
+def test_sample_the_model_refuses_falls_back_to_the_exact_path():
+    """A product of inertia p (default 0.6) with unit moments: the samples reach 4 p =
+    2.4, an inertia matrix that is not positive semi-definite, which the body refuses;
+    the exact path answers (the roll-yaw mass block [[1, -p], [-p, 1]])."""
+    p = sp.Symbol("p", real=True)
+    s = System("products", [Parameter("p", 0.6, "kg m^2", "product of inertia")])
+    s.add(Body("b", mass=1.0, inertia=(1.0, 1.0, 1.0), products=(0, 0, p)))
+    s.add(RigidPoint("pin", ("b", "ground"), (0, 0, 0), forces=3, moments=1, axis=(0, 1, 0)))
+    floats = derive_float_coefficients(s)
+    assert not floats.M.atoms(sp.Float)
+    assert sp.simplify(floats.M - sp.Matrix([[1, -p], [-p, 1]])) == sp.zeros(2, 2)

@@ -4,26 +4,26 @@ Where only a few parameters are symbols -- the forward speed, say -- the
 matrices are (Laurent) polynomials in them: a nominal velocity ``v`` gives
 ``C`` terms in ``v`` and ``K`` terms in ``v**2``, a tyre's cornering damping
 ``C_alpha / u``.  :func:`derive_float_coefficients` finds those polynomials
-without exact algebra: it derives the system in floating point
-(:func:`.derive_numeric`) at sample values of the symbols (geometrically
-spaced about each parameter's default, a tensor grid for several symbols),
-fits every entry in the monomials ``x**p`` (``p`` from a few candidate
-exponent sets, smallest first) by least squares with twice as many samples as
-unknowns, and accepts a fit only when it reproduces every sample to
-``FIT_RTOL`` (1e-11) of the size of its matrix -- far above the rounding of
-the derivation (1e-15), far below the error of a wrong exponent set (a
-rational dependence that no candidate fits).  The result is an ordinary
-:class:`~symeom.symbolic.equations.Equations` whose entries are sums of
-``sympy.Float`` coefficients times powers of the symbols, so everything that
-takes the exact path's equations (``compile()``, printing, python-control)
-takes these.
+without exact algebra.  It derives the system in floating point
+(:func:`.derive_numeric`) at sample values of the symbols: geometrically spaced
+from a quarter to four times each parameter's default (with its sign), a tensor
+grid for several symbols.  It fits every entry in the monomials ``x**p`` (``p``
+from a few candidate exponent sets, smallest first) by least squares with twice
+as many samples as unknowns, and accepts a fit only when it reproduces every
+sample to ``FIT_RTOL`` (1e-11) of the largest entry of its matrix: far above the
+rounding of the derivation (1e-15), far below the error of a wrong exponent set.
+The result is an ordinary :class:`~symeom.symbolic.equations.Equations` whose
+entries are sums of ``sympy.Float`` coefficients times powers of the symbols, so
+everything that takes the exact path's equations (``compile()``, printing,
+python-control) takes these.
 
-Sound by construction where it answers: the coordinates and every structural
-decision are those of the float path at each sample (the same at all of them,
-or the fit is refused), and the fitted polynomials equal the sampled matrices
-to ``FIT_RTOL``.  Where no candidate fits (a symbol in the geometry, a
-massless coordinate's rational elimination), or an item cannot be rebuilt at
-numbers, the exact path (:func:`symeom.derive`) is used instead.
+Sound where it answers: the coordinates and every structural decision are those
+of the float path at each sample (the same at all of them, or the fit is
+refused), and the fitted polynomials equal the sampled matrices to ``FIT_RTOL``.
+Where no candidate fits (a symbol under a square root or a trigonometric
+function, a rational elimination), where a sample value is refused, or where an
+item cannot be rebuilt at numbers, the exact path (:func:`symeom.derive`)
+answers instead.
 """
 
 from __future__ import annotations
@@ -144,12 +144,12 @@ def _at(system: System, values: dict[sp.Symbol, sp.Expr]) -> System:
 
 
 def _scales(system: System, symbols: list[sp.Symbol]) -> list[float]:
-    """A typical size of each symbol: its parameter's default, else 1."""
+    """A typical value of each symbol: its parameter's default (with its sign), else 1."""
     defaults = {p.name: p.default for p in system.parameters}
     out = []
     for s in symbols:
         d = defaults.get(s.name)
-        out.append(abs(float(d)) if d is not None and float(d) != 0 else 1.0)
+        out.append(float(d) if d is not None and float(d) != 0 else 1.0)
     return out
 
 
@@ -184,7 +184,7 @@ def _fitted(system: System, symbols: list[sp.Symbol], convention: str,
         points = list(itertools.product(axis, repeat=len(symbols)))
         try:
             samples = [sample(tuple(float(v) for v in x)) for x in points]
-        except ModelError:
+        except (ModelError, _NotRebuilt):
             return None  # a sample value the model refuses: the exact path decides
         if any(e.coordinates != first.coordinates or e.speeds != first.speeds
                for e in samples):
