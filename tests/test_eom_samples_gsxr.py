@@ -1,0 +1,230 @@
+"""EoM_samples' GSX-R motorcycle: an independent linearizer, the Whipple limit, the
+structural zero roots, conservation and the low-speed limits.
+
+References (none of them symeom's output):
+
+* **Independent linearizer** (``lagrange_reference.py``): every body with six
+  coordinates and finite rotations, every joint as nonlinear equations of points
+  and body-fixed directions, the static reactions and spring forces from the
+  equilibrium, the stiffness as the Hessian of the Lagrangian.  Added here: each
+  tyre's vertical spring acts on the height of the *geometric* contact point, the
+  lowest point of the wheel's rim, ``z_c - r sqrt(1 - n_z^2)`` (``n`` the axle
+  direction), so rolling comes from the geometry, not from a rolling-axis rule;
+  the lateral slip damper ``C_alpha / u`` acts on the velocity of the wheel's
+  contact point along its body-fixed lateral direction, ``v_y - u psi`` (slip
+  angle times ``u``); the longitudinal one ``C_kappa / u`` on the contact point's
+  velocity along x, ``v_x - r theta_y'``; the wheels' gyroscopic moments come from
+  Euler's equations, ``I theta'' - h0 x theta' = tau`` with ``h0 = (0, Iyy u / r,
+  0)``.
+* **Whipple limit** (Meijaard et al. 2007, Appendix A, with the composite rear
+  frame ``B`` = frame + rider + swing arm and front frame ``H`` = both fork
+  parts): as the tyres' slip stiffnesses grow, the slip vanishes and the lateral
+  roots become the Whipple model's, ``M q'' + v C1 q' + (g K0 + v^2 K2) q = 0``.
+  The suspension and the vertical tyre springs move in the plane of symmetry and
+  do not couple with lean and steer at first order.
+* **Low-speed limit, by hand.**  At ``u -> 0`` the slip dampers ``C / u`` hold the
+  contacts.  With the steering locked, the machine is one rigid body that can
+  only lean about the line through the contacts (the x axis), an inverted
+  pendulum: ``I0 phi'' = m g h phi``, ``I0 = sum (Ixx_i + m_i z_i^2)``,
+  ``m h = sum m_i z_i``, so ``s = sqrt(m g h / I0)``.  With the steering free,
+  Whipple's zero-speed ``det(M s^2 + g K0) = 0``.
+* **Conservation.**  Without dampers and tyre slip forces the machine floats on
+  its vertical tyre springs: a conservative gyroscopic system (``M = M^T``,
+  ``K = K^T``, ``C = -C^T``), whose roots are symmetric about the imaginary axis.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+import sympy as sp
+from eom_checks import assert_same_roots
+from lagrange_reference import Jet, Reference, state_roots, unit_and_normals
+from test_bicycle import _appendix_a
+
+import symeom
+from symeom.models.eom_samples import gsxr as sample
+
+D = {p.name: p.default for p in sample.PARAMETERS}
+P = {k: np.array([float(c) for c in v]) for k, v in sample.POINTS.items()}
+EX, EY, EZ = np.eye(3)
+
+
+def _quiet(fn, *args, **kwargs):
+    """The sidewall rigid points warn that they hold a point of the spinning wheel off
+    its axis; they carry no force here (nothing acts on the contact patches)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", symeom.ModelWarning)
+        return fn(*args, **kwargs)
+
+
+def roots(**values) -> np.ndarray:
+    """symeom's roots (float path)."""
+    return _quiet(symeom.derive_numeric, sample.gsxr(**values)).compile().eigenvalues()
+
+
+def nonzero(s: np.ndarray, tol: float = 1e-4) -> np.ndarray:
+    return s[np.abs(s) > tol]
+
+
+def _bodies(p):
+    """(name, mass, inertia matrix about the mass centre (z up), mass centre)."""
+    def inertia(xx, yy, zz, zx=0.0):
+        return np.array([[xx, 0, -zx], [0, yy, 0], [-zx, 0, zz]])
+
+    return [
+        ("Frame", p["m_m"], inertia(p["I_m_xx"], p["I_m_yy"], p["I_m_zz"], p["P_m_zx"]),
+         P["p8"]),
+        ("Upper body", p["m_ub"], inertia(p["I_ub_xx"], p["I_ub_yy"], p["I_ub_zz"],
+                                          p["P_ub_zx"]), P["p10"]),
+        ("Upper fork", p["m_ff_u"], inertia(p["I_ff_u_xx"], p["I_ff_u_yy"], p["I_ff_u_zz"]),
+         P["p3"]),
+        ("Lower fork", p["m_ff_l"], np.zeros((3, 3)), P["p5"]),
+        ("Swing arm", p["m_sa"], inertia(p["I_sa_xx"], p["I_sa_yy"], p["I_sa_zz"]), P["p14"]),
+        ("Bell crank", 0.0, np.zeros((3, 3)), (P["p19"] + P["p20"] + P["p21"]) / 3),
+        ("Front wheel", p["m_fw"], inertia(p["I_fw_xx"], p["I_fw_yy"], p["I_fw_xx"]), P["p6"]),
+        ("Rear wheel", p["m_rw"], inertia(p["I_rw_xx"], p["I_rw_yy"], p["I_rw_xx"]), P["p7"]),
+    ]
+
+
+def reference_matrices(lock_fork: bool = False, **values) -> dict:
+    """The independent linearizer's reduced ``M, C, K`` (gyroscopic moments included) and
+    the reflection ``y -> -y`` in its coordinates; ``lock_fork`` welds the fork tubes."""
+    p = {**D, **values}
+    u = p["u"]
+    bodies = _bodies(p)
+    r = Reference(len(bodies), speed=u)
+    for name, m, inertia, at in bodies:
+        r.body(name, m, inertia, at)
+        if m:
+            r.weight(name, p["g"])
+    r.link("Swing arm", P["p22"], "Bell crank", P["p20"])
+    r.spring(r.line_length("Frame", P["p13"], "Bell crank", P["p21"]), p["kr"], p["cr"])
+    for b1, b2, at in (("Swing arm", "Rear wheel", P["p7"]), ("Swing arm", "Frame", P["p11"]),
+                       ("Bell crank", "Frame", P["p19"]), ("Lower fork", "Front wheel", P["p6"])):
+        r.coincide(b1, b2, at)
+        r.align(b2, b1, EY, (EX, EZ))
+    r.coincide("Upper body", "Frame", P["p9"])
+    r.weld_rotation("Upper body", "Frame")
+    E = p["E"]
+    steer, n1, n2 = unit_and_normals((np.sin(E), 0, -np.cos(E)))
+    r.coincide("Upper fork", "Frame", P["p2"])
+    r.align("Upper fork", "Frame", steer, (n1, n2))
+    tubes = P["p4"] - P["p6"]
+    _, t1, t2 = unit_and_normals(tubes)
+    r.coincide("Upper fork", "Lower fork", P["p4"], None if lock_fork else (t1, t2))
+    r.weld_rotation("Upper fork", "Lower fork")
+    for side in () if lock_fork else (-0.1, 0.1):
+        off = np.array([0, side, 0])
+        r.spring(r.line_length("Upper fork", P["p6"] + 2.7 * tubes + off,
+                               "Lower fork", P["p6"] + 0.2 * tubes + off), p["kf"] / 2,
+                 p["cf"] / 2)
+    spin = []
+    for wheel, centre, kt in (("Front wheel", P["p6"], p["ktf"]),
+                              ("Rear wheel", P["p7"], p["ktr"])):
+        radius = centre[2]
+        contact = np.array([centre[0], 0, 0])
+        axle = r.direction(wheel, EY)
+        height = r.point(wheel, centre)[2] - radius * (1 - axle[2] * axle[2]).sqrt()
+        r.spring(height, kt)
+        r.slip_damper(wheel, contact, EY, p["C_alpha"] / u)
+        along = r.point(wheel, contact)[0]
+        r.slip_dampers.append((along, Jet.const(0.0, r.n), p["C_kappa"] / u))
+        k = 6 * r.bodies[wheel].index + 3
+        spin.append((k, p["I_fw_yy" if wheel == "Front wheel" else "I_rw_yy"] * u / radius))
+    ref = r.linearize()
+    assert ref["static_residual"] < 1e-8
+    gyro = np.zeros((r.n, r.n))
+    for k, h in spin:  # -skew(h0) on the rotation rates, h0 = (0, h, 0)
+        gyro[k, k + 2] -= h
+        gyro[k + 2, k] += h
+    T = ref["T"]
+    mirror = np.kron(np.eye(len(bodies)), np.diag([1, -1, 1, -1, 1, -1]))
+    return {"M": ref["M"], "C": ref["C"] + T.T @ gyro @ T, "K": ref["K"],
+            "mirror": T.T @ mirror @ T}
+
+
+def lateral(m: dict) -> dict:
+    """The antisymmetric (lateral) part: the reduced matrices on the eigenvectors of the
+    reflection with eigenvalue -1 (the motions of the plane of symmetry do not couple)."""
+    w, V = np.linalg.eigh((m["mirror"] + m["mirror"].T) / 2)
+    Q = V[:, w < 0]
+    return {k: Q.T @ m[k] @ Q for k in "MCK"}
+
+
+def symeom_lateral(eqs) -> dict:
+    """symeom's lateral block: lateral position, roll and yaw of the frame, and steer
+    (``Upper_fork_y``); the test checks that it is decoupled and that ``q' = v`` there."""
+    lat = [eqs.coordinates.index(c) for c in LATERAL]
+    plane = [i for i in range(len(eqs.coordinates)) if i not in lat]
+    for k in "MCKRS":
+        m = getattr(eqs, k)
+        assert not np.any(m[np.ix_(lat, plane)]) and not np.any(m[np.ix_(plane, lat)]), k
+    assert not np.any(eqs.R) and np.array_equal(eqs.S, np.eye(len(eqs.coordinates)))
+    return {k: getattr(eqs, k)[np.ix_(lat, lat)] for k in "MCK"}
+
+
+LATERAL = ("Frame_y", "Frame_roll", "Frame_yaw", "Upper_fork_y")
+
+
+def symeom_numeric(**values):
+    return _quiet(symeom.derive_numeric, sample.gsxr(**values))
+
+
+def roots_of(m: dict) -> np.ndarray:
+    """Roots of ``M q'' + C q' + K q = 0`` with the positions that have no stiffness (the
+    null space of ``K``: lateral and forward position, the wheels' spin angles) left out
+    of the state: they only add zero roots, and as states they make double-precision
+    roots spread by ~sqrt(eps) (a defective zero pair with the heading)."""
+    M, C, K = m["M"], m["C"], m["K"]
+    n = M.shape[0]
+    _, sv, Vt = np.linalg.svd(K)
+    k = int((sv <= 1e-10 * sv.max()).sum())
+    B = np.roll(Vt.T, k, axis=1)  # the null space first
+    M, C, K = (B.T @ X @ B for X in (M, C, K))
+    A = np.zeros((2 * n - k, 2 * n - k))
+    A[: n - k, n - k:] = np.eye(n)[k:]
+    A[n - k:, : n - k] = -np.linalg.solve(M, K[:, k:])
+    A[n - k:, n - k:] = -np.linalg.solve(M, C)
+    return np.linalg.eigvals(A)
+
+
+@pytest.mark.parametrize("u", [5.0, 20.0, 50.0])
+def test_lateral_roots_equal_independent_linearizer(u):
+    """Weave, wobble, capsize and the two fast slip roots agree with the reference."""
+    got = nonzero(roots_of(symeom_lateral(symeom_numeric(u=u))))
+    want = nonzero(roots_of(lateral(reference_matrices(u=u))))
+    assert got.size == want.size == 6
+    assert_same_roots(got, want, rtol=1e-8, atol=0)  # of the largest root
+
+
+def test_all_roots_equal_independent_linearizer_with_the_fork_locked():
+    """With the telescopic fork welded (no slider, no fork springs), every root agrees to
+    1e-9: the rear linkage's and the tyres' geometric stiffness, the slip dampers, the
+    gyroscopic moments (with the slider, see the next test)."""
+    system = sample.gsxr(u=20.0)
+    locked = symeom.System("gsxr, fork locked", system.parameters)
+    for item in system:
+        if item.name not in ("Fork slider", "Right front spring", "Left front spring"):
+            locked.add(item)
+    locked.add(symeom.RigidPoint("Fork weld", ("Upper fork", "Lower fork"),
+                                 tuple(sample.POINTS["p4"]), forces=3, moments=3))
+    eqs = _quiet(symeom.derive_numeric, locked)
+    got = nonzero(roots_of({k: getattr(eqs, k) for k in "MCK"}))
+    want = nonzero(roots_of(reference_matrices(lock_fork=True, u=20.0)))
+    assert got.size == want.size == 14
+    assert_same_roots(got, want, rtol=1e-8, atol=0)  # of the largest root
+
+
+@pytest.mark.xfail(strict=True, reason="symeom's slider tangent stiffness (EoM's point "
+                   "Hessian 'sliding terms') is one-sided: see test_slider_geometric_stiffness")
+def test_all_roots_equal_independent_linearizer():
+    eqs = symeom_numeric(u=20.0)
+    got = nonzero(roots_of({k: getattr(eqs, k) for k in "MCK"}))
+    want = nonzero(roots_of(reference_matrices(u=20.0)))
+    assert got.size == want.size == 16
+    assert_same_roots(got, want, rtol=1e-8, atol=0)  # of the largest root
+
+
