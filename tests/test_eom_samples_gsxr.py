@@ -41,6 +41,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from eom_checks import assert_same_roots
+from eom_vehicle_checks import assert_symbolic_equals_numeric
 from lagrange_reference import Jet, Reference, state_roots, unit_and_normals
 from test_bicycle import _appendix_a
 
@@ -228,3 +229,190 @@ def test_all_roots_equal_independent_linearizer():
     assert_same_roots(got, want, rtol=1e-8, atol=0)  # of the largest root
 
 
+
+
+# ---------------------------------------------------------------- Whipple limit
+def _composite(parts):
+    """Mass, mass centre and inertia matrix about it, in the benchmark's z-down axes."""
+    m = sum(b[1] for b in parts)
+    c = sum(b[1] * b[3] for b in parts) / m
+    inertia = sum(b[2] + b[1] * ((b[3] - c) @ (b[3] - c) * np.eye(3)
+                                 - np.outer(b[3] - c, b[3] - c)) for b in parts)
+    flip = np.diag([1.0, -1.0, -1.0])  # (x, y, z) up -> (x, -y, -z): y right, z down
+    return m, flip @ c, flip @ inertia @ flip
+
+
+def whipple_matrices(p=D):
+    """Meijaard et al.'s ``M, C1, K0, K2`` for the machine as four rigid bodies."""
+    bodies = {b[0]: b for b in _bodies(p)}
+    mB, cB, IB = _composite([bodies[n] for n in ("Frame", "Upper body", "Swing arm")])
+    mH, cH, IH = _composite([bodies[n] for n in ("Upper fork", "Lower fork")])
+    w = P["p6"][0]
+    trail = P["p2"][0] + P["p2"][2] * np.tan(p["E"]) - w  # where the steer axis meets the road
+    return _appendix_a(dict(
+        w=w, c=trail, lam=p["E"], rR=P["p7"][2], mR=p["m_rw"], IRxx=p["I_rw_xx"],
+        IRyy=p["I_rw_yy"], xB=cB[0], zB=cB[2], mB=mB, IBxx=IB[0, 0], IBzz=IB[2, 2],
+        IBxz=IB[0, 2], xH=cH[0], zH=cH[2], mH=mH, IHxx=IH[0, 0], IHzz=IH[2, 2],
+        IHxz=IH[0, 2], rF=P["p6"][2], mF=p["m_fw"], IFxx=p["I_fw_xx"], IFyy=p["I_fw_yy"]))
+
+
+def whipple_roots(v: float) -> np.ndarray:
+    M, C1, K0, K2 = whipple_matrices()
+    return state_roots(M, v * C1, D["g"] * K0 + v**2 * K2)
+
+
+def slow_lateral_roots(system, below: float = 100.0) -> np.ndarray:
+    """The lateral roots under ``below`` (without the fast slip roots), in the steer-angle
+    coordinates of :func:`~symeom.models.eom_samples.gsxr.steer_coordinates`."""
+    eqs = _quiet(symeom.derive_numeric, system, coordinates=sample.steer_coordinates(system))
+    lat = [eqs.coordinates.index(c) for c in ("Frame_y", "Frame_roll", "Frame_yaw", "steer")]
+    s = nonzero(roots_of({k: getattr(eqs, k)[np.ix_(lat, lat)] for k in "MCK"}))
+    return s[np.abs(s) < below]
+
+
+@pytest.mark.parametrize("v", [5.0, 20.0])
+def test_stiff_tyres_give_the_whipple_roots(v):
+    """Slip stiffnesses 1e4 and 1e5 times the defaults: the four slow lateral roots
+    approach Meijaard's, the error falling as 1/C (the slip is ~ force / C)."""
+    want = whipple_roots(v)
+    errors = []
+    for scale in (1e4, 1e5):
+        got = slow_lateral_roots(sample.gsxr(u=v, C_alpha=D["C_alpha"] * scale,
+                                             C_kappa=D["C_kappa"] * scale))
+        assert got.size == 4
+        errors.append(max(np.abs(got[:, None] - want[None, :]).min(axis=1)))
+    scale = np.abs(want).max()
+    assert errors[0] < 2e-4 * scale and 8 < errors[0] / errors[1] < 12
+
+
+# ------------------------------------------------------------- low-speed limits
+def test_low_speed_capsize_is_the_inverted_pendulum_with_the_steering_locked():
+    """Steering head welded, ``u -> 0``: the lean root is ``sqrt(m g h / I0)`` about the
+    contact line (module docstring); the error is of order ``u``."""
+    bodies = _bodies(D)
+    mh = sum(m * at[2] for _, m, _, at in bodies)
+    I0 = sum(inertia[0, 0] + m * at[2] ** 2 for _, m, inertia, at in bodies)
+    want = np.sqrt(mh * D["g"] / I0)
+    for u, tol in ((1e-2, 2e-2), (1e-3, 2e-3)):
+        system = sample.gsxr(u=u)
+        locked = symeom.System("gsxr, steer locked", system.parameters)
+        for item in system:
+            if item.name != "Steering head":
+                locked.add(item)
+        locked.add(symeom.RigidPoint("Steering lock", ("Upper fork", "Frame"),
+                                     tuple(sample.POINTS["p2"]), forces=3, moments=3))
+        eqs = _quiet(symeom.derive_numeric, locked)
+        lat = [eqs.coordinates.index(c) for c in ("Frame_y", "Frame_roll", "Frame_yaw")]
+        s = nonzero(roots_of({k: getattr(eqs, k)[np.ix_(lat, lat)] for k in "MCK"}))
+        s = s[np.abs(s) < 100]
+        assert s.size == 2
+        np.testing.assert_allclose(np.sort(s.real), [-want, want], rtol=tol)
+        assert not np.any(s.imag)
+
+
+def test_low_speed_roots_are_whipples_at_rest():
+    """Steering free, ``u -> 0``: the roots of ``det(M s^2 + g K0) = 0`` (the machine
+    falls, and the front frame flops, both real and unstable)."""
+    M, _, K0, _ = whipple_matrices()
+    want = np.sort(np.sqrt(np.linalg.eigvals(-np.linalg.solve(M, D["g"] * K0)).real))
+    got = slow_lateral_roots(sample.gsxr(u=1e-3))
+    assert got.size == 4 and not np.any(got.imag)
+    np.testing.assert_allclose(np.sort(got.real), np.concatenate([-want[::-1], want]),
+                               rtol=2e-3)
+
+
+# ------------------------------------------------------- zeros and conservation
+def test_structural_zero_roots():
+    """Exactly four motions have no stiffness (the forward and lateral position, the
+    wheels' spin angles: the null space of ``K``), and two more roots are zero: the
+    heading (a straight run in a new direction, ``y' = u psi``) and the forward speed
+    (both wheels rolling faster without slip: no tyre force).  Every other root is well
+    away from zero."""
+    for u in (5.0, 40.0):
+        n = symeom_numeric(u=u)
+        sv = np.linalg.svd(n.K, compute_uv=False)
+        assert sv[-4] < 1e-16 * sv[0] and sv[-5] > 1e9 * sv[-4]  # a gap of nine decades
+        s = roots_of({k: getattr(n, k) for k in "MCK"})  # the four positions left out
+        small = np.abs(s) < 1e-6 * np.abs(s).max()
+        assert small.sum() == 2 and np.abs(s[~small]).min() > 1e-2
+
+
+def test_without_damping_and_slip_the_roots_are_hamiltonian():
+    """No suspension damping, no tyre slip forces: a conservative gyroscopic system
+    floating on its vertical tyre springs; its roots come in pairs ``s, -s``."""
+    system = sample.gsxr(u=20.0, cf=0, cr=0, C_alpha=0, C_kappa=0)
+    eqs = _quiet(symeom.derive_numeric, system, coordinates=sample.steer_coordinates(system))
+    assert np.abs(eqs.C + eqs.C.T).max() < 1e-12 * np.abs(eqs.C).max()  # gyroscopic only
+    s = nonzero(roots_of({k: getattr(eqs, k) for k in "MCK"}), 1e-6)
+    assert s.real.max() > 1  # it falls over: a quartet +-a +-bi
+    assert_same_roots(s, -s, rtol=1e-9, atol=0)
+
+
+# ------------------------------------------------------ symbolic and conventions
+SYMBOLIC = ("u", "g", "C_alpha", "C_kappa", "kf", "cf", "kr", "cr", "ktf", "ktr")
+
+
+def test_symbolic_derivation_equals_numeric():
+    """Speed, gravity, tyre and suspension rates symbolic (the benchmark also derives
+    every parameter symbolic): at the defaults every matrix equals the exact numeric
+    derivation; at other speeds the roots equal the float path's."""
+    sym, _ = _quiet(assert_symbolic_equals_numeric, sample.gsxr(symbolic=SYMBOLIC),
+                    sample.gsxr(), convention="consistent")
+    model = sym.compile()
+    for u in (3.0, 45.0):
+        assert_same_roots(model.eigenvalues(u=u, kr=40000.0), roots(u=u, kr=40000.0),
+                          rtol=1e-9)
+
+
+def test_conventions_differ_only_through_the_suspension_dampers():
+    """The fork and rear dampers join bodies that move together at ``u``: there EoM's
+    body-frame velocities add a speed-dependent artefact that ``consistent`` removes.
+    Without them both conventions are the same equations."""
+    def lateral_and_plane(convention, **values):
+        return _quiet(symeom.derive_numeric, sample.gsxr(**values), convention=convention)
+
+    same = [lateral_and_plane(c, cf=0, cr=0) for c in ("eom", "consistent")]
+    for k in "MCK":
+        np.testing.assert_allclose(getattr(same[0], k), getattr(same[1], k), rtol=0, atol=0)
+    differ = [lateral_and_plane(c) for c in ("eom", "consistent")]
+    assert np.abs(differ[0].K - differ[1].K).max() > 0
+
+
+# ----------------------------------------------------- the slider's tangent stiffness
+@pytest.mark.xfail(strict=True, reason="symeom's slider (forces=2, moments=3) tangent "
+                   "stiffness is one-sided (EoM's point-Hessian 'sliding terms' on body 2's "
+                   "rotation rows only): K is not symmetric for a conservative system")
+def test_slider_geometric_stiffness():
+    """A 'guide' (2 kg, Iyy 1) hinged to ground at the origin about y, its mass centre at
+    ``0.5 a``, ``a = (3/5, 0, 4/5)``, held by a spring (5000 N/m) from ``0.5 a`` to
+    (1.3, 0, 0.4); a 'block' (3 kg, Iyy 0.3) at ``a`` slides along ``a`` on it (slider,
+    2 forces normal to ``a``, 3 moments), on a spring (2000 N/m) along ``a``; both weigh.
+
+    By hand, in the guide's angle ``t`` and the slide ``s`` (block at ``(1 + s) a(t)``):
+    ``V = g (4 + 3 s) a_z(t) + spring terms``, the static tensions -58.86 N (holder,
+    length 1, ``L' = -0.4``, ``L'' = 0.39``) and -23.544 N (slide), so
+    ``K = [[-4 g 0.8 - 58.86 (0.39) + 5000 (0.4)^2, -3 g 0.6], [-3 g 0.6, 2000]]``,
+    ``M = diag(1 + 2/4 + 0.3 + 3, 3)``: ``omega = 12.46202, 25.82071`` rad/s (the
+    independent linearizer agrees to 1e-9).  The slider carries a normal reaction of
+    17.66 N; symeom gives 12.46372 and 25.81989 and a non-symmetric K."""
+    a = (sp.Rational(3, 5), 0, sp.Rational(4, 5))
+    s = symeom.System("slider")
+    for name, m, inertia, at in (("guide", 2, (1, 1, 1), (0.3, 0, 0.4)),
+                                 ("block", 3, (0.2, 0.3, 0.4), (0.6, 0, 0.8))):
+        s.add(symeom.Body(name, mass=m, inertia=inertia, location=at))
+        s.add(symeom.weight(s[name]))
+    s.add(symeom.RigidPoint("hinge", ("guide", "ground"), (0, 0, 0), forces=3, moments=2,
+                            axis=(0, 1, 0)))
+    s.add(symeom.Spring("holder", ("guide", "ground"), ((0.3, 0, 0.4), (1.3, 0, 0.4)),
+                        stiffness=5000))
+    s.add(symeom.RigidPoint("slider", ("guide", "block"), (0.6, 0, 0.8), forces=2, moments=3,
+                            axis=a))
+    s.add(symeom.Spring("slide spring", ("block", "guide"), ((0.6, 0, 0.8), (0.15, 0, 0.2)),
+                        stiffness=2000))
+    g = 9.81
+    K = np.array([[-4 * g * 0.8 - 58.86 * 0.39 + 5000 * 0.16, -3 * g * 0.6],
+                  [-3 * g * 0.6, 2000.0]])
+    want = np.sqrt(np.linalg.eigvals(np.linalg.solve(np.diag([4.8, 3.0]), K)))
+    eqs = symeom.derive(s)
+    got = eqs.compile().eigenvalues()
+    np.testing.assert_allclose(np.sort(got.imag[got.imag > 0]), np.sort(want), rtol=1e-9)

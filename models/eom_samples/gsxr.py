@@ -54,6 +54,14 @@ Differences from the input file, and why:
 
 ``ARGUMENT = "u"``: the forward speed [m/s]; ``u = 0`` is refused (the slip
 dampers are ``C / u``).  The file's own run uses ``u = 20``.
+
+Coordinates.  symeom's default coordinates take the upper fork's lateral
+displacement for the steer; its mass centre lies 0.3 mm from the steer axis, so
+that coordinate is badly scaled (mass-matrix entries of order 1e7), and with
+very stiff tyres (``C_alpha`` a thousand times the default) double-precision
+roots lose their small members.  :func:`steer_coordinates` gives the steer angle
+instead (the fork's rotation relative to the frame about the steer axis):
+``symeom.derive(system, coordinates=steer_coordinates(system))``.
 """
 
 from __future__ import annotations
@@ -152,6 +160,30 @@ def _unit_xz(x, z) -> tuple:
     angle = math.atan2(float(x), float(z))  # from +z towards +x
     t = exact_float(math.tan(angle / 2))
     return ((2 * t) / (1 + t**2), 0, (1 - t**2) / (1 + t**2))
+
+
+def steer_coordinates(system: System) -> list:
+    """symeom's default coordinates of :func:`gsxr` with the steer angle for ``Upper_fork_y``.
+
+    The steer is the upper fork's rotation minus the frame's about the steering head
+    axis (positive about ``(sin E, 0, -cos E)``, down the axis) [rad].
+
+    Parameters
+    ----------
+    system : System
+        A :func:`gsxr` system.
+
+    Returns
+    -------
+    list
+        Coordinate specifications for :func:`symeom.derive` (``coordinates=``).
+    """
+    a = system["Steering head"].axis
+    steer = {"Upper_fork_roll": a[0], "Upper_fork_yaw": a[2], "Frame_roll": -a[0],
+             "Frame_yaw": -a[2]}
+    return ["Frame_x", "Frame_y", "Frame_z", "Frame_roll", "Frame_pitch", "Frame_yaw",
+            ("steer", steer), "Lower_fork_x", "Swing_arm_x", "Front_wheel_bike_pitch",
+            "Rear_wheel_bike_pitch"]
 
 
 @model(parameters=PARAMETERS, argument=ARGUMENT)
