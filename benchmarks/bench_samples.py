@@ -63,6 +63,9 @@ DESCRIPTIONS = {
                           "the file's zero preloads"),
     "planar_loops": ("15 blocks pinned into planar loops", "mobility 1; independent "
                      "linearizer (slow test)"),
+    "gsxr": ("sports motorcycle (Sharp et al. 2004 GSX-R1000): rider, suspension, slip tyres",
+             "independent linearizer (lateral; all with the fork locked); Whipple limit "
+             "(Meijaard 2007); low-speed pendulum; Hamiltonian without damping"),
 }
 
 #: sample -> the symbolic parameters (default: all)
@@ -176,6 +179,9 @@ def markdown(res: dict) -> str:
     lines += ["", f"Times: one derivation each in a fresh process after a warm-up, SymPy cache "
                   f"cleared ({res['wall_s']:.0f} s in all), `nproc` = {m['nproc']}, load "
                   f"average {m['load_average']} at the start: a shared, noisy machine."]
+    for r in res.get("remeasured", []):
+        lines[-1] += (f"  Re-measured alone (`--only`): {', '.join(f'`{n}`' for n in r['only'])}, "
+                      f"load average {r['load_average']} at its start.")
     return "\n".join(lines) + "\n"
 
 
@@ -191,6 +197,11 @@ def main(argv=None) -> int:
         old = json.loads(path.read_text())
         res["samples"] = {**old["samples"], **res["samples"]}
         res["wall_s"] += old.get("wall_s", 0.0)
+        # the footer's machine is the full run's; say when the re-measured rows ran
+        res["remeasured"] = [r for r in old.get("remeasured", []) if r["only"] != args.only]
+        res["remeasured"].append({"only": args.only,
+                                  "load_average": res["machine"]["load_average"]})
+        res["machine"] = old["machine"]
     write_json(path, res)
     out = HERE.parent / "docs" / "benchmarks" / "eom-samples.md"
     out.parent.mkdir(parents=True, exist_ok=True)
