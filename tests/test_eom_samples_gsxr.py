@@ -416,3 +416,8 @@ def test_slider_geometric_stiffness():
     eqs = symeom.derive(s)
     got = eqs.compile().eigenvalues()
     np.testing.assert_allclose(np.sort(got.imag[got.imag > 0]), np.sort(want), rtol=1e-9)
+
+
+def test_zero_speed_is_refused():
+    with pytest.raises(symeom.ModelError, match="u must be non-zero"):
+        sample.gsxr(u=0)
