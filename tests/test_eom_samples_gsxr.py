@@ -41,7 +41,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from eom_checks import assert_same_roots
-from eom_vehicle_checks import assert_symbolic_equals_numeric
 from lagrange_reference import Jet, Reference, state_roots, unit_and_normals
 from test_bicycle import _appendix_a
 
@@ -354,10 +353,18 @@ SYMBOLIC = ("u", "g", "C_alpha", "C_kappa", "kf", "cf", "kr", "cr", "ktf", "ktr"
 
 def test_symbolic_derivation_equals_numeric():
     """Speed, gravity, tyre and suspension rates symbolic (the benchmark also derives
-    every parameter symbolic): at the defaults every matrix equals the exact numeric
-    derivation; at other speeds the roots equal the float path's."""
-    sym, _ = _quiet(assert_symbolic_equals_numeric, sample.gsxr(symbolic=SYMBOLIC),
-                    sample.gsxr(), convention="consistent")
+    every parameter symbolic): at the defaults every matrix equals the float path's
+    numeric derivation; at other speeds the roots too."""
+    sym = _quiet(symeom.derive, sample.gsxr(symbolic=SYMBOLIC))
+    num = symeom_numeric()
+    assert sym.coordinates == num.coordinates and sym.outputs == num.outputs
+    values = {p.symbol: sp.Float(p.default, 30) for p in sym.parameters}
+    assert sym.free_symbols <= set(values)
+    for name, m in sym.matrices().items():
+        got = np.array(m.xreplace(values).evalf(), dtype=float).reshape(m.shape)
+        want = np.asarray(getattr(num, name), dtype=float)
+        np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-9 * np.abs(want).max(
+            initial=1.0), err_msg=name)
     model = sym.compile()
     for u in (3.0, 45.0):
         assert_same_roots(model.eigenvalues(u=u, kr=40000.0), roots(u=u, kr=40000.0),
