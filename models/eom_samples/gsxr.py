@@ -1,16 +1,17 @@
 """Sports motorcycle with rider, suspension and slipping tyres (EoM_samples ``input_ex_GSXR``).
 
-The masses, inertias, hard points and suspension rates are those of Sharp,
-Evangelou and Limebeer's Suzuki GSX-R1000 model (R. S. Sharp, S. Evangelou,
-D. J. N. Limebeer, "Advances in the modelling of motorcycle dynamics",
-Multibody System Dynamics 12 (2004) 251-283); the model itself is a
-simplified version of theirs: a rigid frame (no twist freedom at the steering
-head), the rider's upper body welded to the frame (no rider lean or yaw), no
-steering damper, no aerodynamics, and tyres with slip damping only (no
-relaxation length, camber thrust, aligning moment or crown radius).  z up,
+The masses, inertias, hard points and suspension rates are, as far as could be
+checked here (the paper itself was not at hand), those of Sharp, Evangelou and
+Limebeer's Suzuki GSX-R1000 (R. S. Sharp, S. Evangelou, D. J. N. Limebeer,
+"Advances in the modelling of motorcycle dynamics", Multibody System Dynamics
+12 (2004) 251-283); the model is a simplified version of theirs: a rigid frame
+(no twist freedom at the steering head), the rider's upper body welded to the
+frame (no rider lean or yaw), no steering damper, no aerodynamics, and tyres
+with slip damping only (no relaxation length, camber thrust, aligning moment or
+crown radius).  z up,
 x forward, the rear contact at the origin.
 
-Ten bodies move forward at ``u``: the 'Frame' (with engine and the rider's
+Eight bodies move forward at ``u``: the 'Frame' (with engine and the rider's
 lower body), the rider's 'Upper body' (joined by the 'Seat', a weld), the
 'Upper fork' (the 'Steering head' hinge about ``(sin E, 0, -cos E)``, down the
 steer axis, caster ``E``), the 'Lower fork' (the 'Fork slider' along the fork
@@ -19,29 +20,35 @@ tubes ``p4 - p6``, sprung by the 'Right front spring' and 'Left front spring',
 arm pivot' hinge about y), the massless 'Bell crank' (its 'Bell crank pivot' on
 the frame, the 'Pull rod (dogbone)' link to the swing arm, the 'Rear spring'
 ``kr``, ``cr`` to the frame), the two wheels ('Front axle', 'Rear axle'
-hinges), which spin at ``u / r`` about y, and the two massless contact patches.
+hinges), which spin at ``u / r`` about y.  Two massless 'contact patch' bodies
+stay at rest, as in the file (a massless body at rest follows its constraints).
 
 Each tyre: a vertical spring at the contact point ('Front tire, vertical'
 ``ktf``, 'Rear tire, vertical' ``ktr``, rolling about y), a longitudinal slip
 damper ``C_kappa / u`` between the wheel and the ground (a force of ``C_kappa``
 times the slip ratio) and a lateral slip damper ``C_alpha / u`` between the
-contact patch and the ground (``C_alpha`` times the slip angle).  The patch is
-tied to its wheel in every direction ('... contact patch constraint', forces
-normal to y and all moments, and '... tire, sidewall' along y, both rigid in the
-file), so it is the wheel's contact point.  Inputs: the 'Front brake' torque
+wheel and the ground at the contact point (``C_alpha`` times the slip angle).
+The patch is tied to its wheel in every direction ('... contact patch
+constraint', forces normal to y and all moments, and '... tire, sidewall' along
+y, both rigid in the file) and nothing else acts on it: it carries no force.
+symeom warns that the sidewall holds a point of the spinning wheel without a
+rolling axis; with no force through it, that adds nothing.  Inputs: the 'Front brake' torque
 between the front wheel and the lower fork [N m] and the 'Front bump', a road
 displacement under the front tyre (gain ``ktf``) [m]; outputs the frame's 'Yaw
 rate' [rad/s], 'Roll angle' and 'Pitch angle' [rad] and 'Bump' [m].
 
 Differences from the input file, and why:
 
-* **The contact patches move with the motorcycle** (``velocity = (u, 0, 0)``);
-  the file leaves them at rest.  A lateral slip damper acts on the
-  body-frame velocity of its body, ``v_y - u psi`` for a body moving at ``u``
-  (the slip angle times ``u``); on a body at rest it would see ``v_y`` alone,
-  a tyre that resists the global lateral velocity instead of the slip and
-  no force when the machine yaws.  symeom refuses that nominal motion anyway
-  (the patches are welded to wheels that move at ``u``).
+* **The lateral slip dampers ('Front tire, lateral', 'Rear tire, lateral') join
+  the wheels to the ground**, as the file's longitudinal ones do; the file
+  joins the contact patches, which are at rest.  A damper to ground acts on
+  the body-frame velocity of its body, ``v_y - u psi`` for a body moving at
+  ``u`` (the slip angle times ``u``); on a body at rest it sees ``v_y`` alone:
+  a tyre that resists the global lateral velocity instead of the slip and gives
+  no force when the machine yaws (built so, the machine is unstable at 20 m/s
+  with roots 4.3 +/- 1.8i 1/s).  The patches cannot move at ``u`` instead: they
+  are welded to spinning wheels, and a welded body moving at ``u`` without
+  spinning is a nominal motion the weld does not allow (symeom refuses it).
 * The numbers of the file are parameters (:data:`PARAMETERS`, the file's
   names; inertia vectors split as ``I_m_xx`` ...; the tyre coefficients 20000
   and 60000 are ``C_alpha`` and ``C_kappa``); the hard points ``p2`` ...
