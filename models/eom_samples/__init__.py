@@ -20,4 +20,5 @@ SAMPLES = (
     "bricard", "drag_race", "b_train", "bendy_bus", "full_car_ride",
     "quarter_car_a_arm_pushrod", "full_car_a_arm_pushrod", "full_car_a_arm",
     "full_car_a_arm_diff", "full_car_steering", "pyramid", "five_bar_pendulum", "planar_loops",
+    "gsxr",
 )
