@@ -68,6 +68,9 @@ _DEPENDS = (('M', ('m',)), ('C', ('c',)), ('K', ('k',)), ('F', ()), ('G', ()), (
 _ZERO = ('G', 'R', 'Cv', 'Ca', 'D')
 _SPEED_POWERS = None
 _UNUSED = ()
+_CONDITIONS = (
+    ('block', 'mass', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('m',)),
+)
 
 
 class ModelError(ValueError):
@@ -103,6 +106,10 @@ class SingularMassError(ModelError):
 
 class InertiaError(ModelError):
     """Negative mass, or an inertia matrix that is not positive (semi-)definite."""
+
+
+class MaterialError(ModelError):
+    """A material property outside its physical range (e.g. a non-positive modulus)."""
 
 
 class ModelWarning(UserWarning):
@@ -307,6 +314,20 @@ def _real_values(given: Any) -> tuple[np.ndarray | None, str]:
     return value.astype(float, copy=False), ""
 
 
+def _singular_scaled(M: np.ndarray) -> np.ndarray:
+    """Where ``M (..., n, n)`` is singular to rounding once scaled to a unit diagonal
+    (``D M D``, ``D = diag(M)^-1/2``: the units of the coordinates do not matter, so a
+    1e-160 kg body beside a 1 kg one is regular); a zero or negative diagonal entry is
+    singular.  Boolean array of the batch shape."""
+    with np.errstate(all="ignore"):
+        d = np.diagonal(M, axis1=-2, axis2=-1)
+        ok = np.all(d > 0, axis=-1) & np.isfinite(M).all(axis=(-2, -1))
+        s = 1.0 / np.sqrt(np.where(d > 0, d, 1.0))
+        scaled = np.where(ok[..., None, None], M * s[..., :, None] * s[..., None, :], 0.0)
+        sv = np.linalg.svd(scaled, compute_uv=False)
+        return ~(ok & (sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+
+
 def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per point of the mass matrices ``M (..., n, n)``: 0 fine, 1 not finite, 2 not positive
     semi-definite, 3 singular; and the smallest eigenvalue of the symmetric part."""
@@ -325,6 +346,8 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             low, high = ev[..., 0], np.abs(ev).max(axis=-1)
             negative = low < -1e-10 * high
             singular = ~negative & (low <= high * n * np.finfo(float).eps)
+            if singular.any():  # or only badly scaled (a 1e-160 kg body beside a 1 kg one)
+                singular &= _singular_scaled(sym)
         else:  # not a mass matrix of symeom's; only regularity can be tested
             sv = np.linalg.svd(safe, compute_uv=False)
             low, negative = sv[..., -1], np.zeros(code.shape, bool)
@@ -332,6 +355,132 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     code = np.where(finite & negative, 2, code)
     code = np.where(finite & singular, 3, code)
     return code, low
+
+
+def _condition_error(name: str) -> type[ModelError]:
+    """The error class an item raises for a value outside its condition, by name."""
+    return {"InertiaError": InertiaError, "MaterialError": MaterialError}.get(name, ModelError)
+
+
+def _inertia_checks(values: tuple, kind: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per point: not positive semi-definite, triangle inequality violated, and the sorted
+    principal moments, of ``kind`` "triangle" (three principal moments) or "inertia"
+    (``Ixx, Iyy, Izz, Ixy, Iyz, Izx``)."""
+    parts = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in values))
+    if kind == "triangle":
+        ev = np.sort(np.stack(parts, axis=-1), axis=-1)
+        indefinite = np.zeros(ev.shape[:-1], bool)
+    else:
+        ixx, iyy, izz, ixy, iyz, izx = parts
+        J = np.stack([ixx, -ixy, -izx, -ixy, iyy, -iyz, -izx, -iyz, izz], axis=-1)
+        J = np.where(np.isfinite(J), J, 0.0).reshape(ixx.shape + (3, 3))
+        ev = np.linalg.eigvalsh(J)
+        indefinite = ev[..., 0] < -1e-9 * np.maximum(np.abs(ev).max(axis=-1), 1e-300)
+    triangle = (ev[..., 0] > 0) & (ev[..., 2] > (ev[..., 0] + ev[..., 1]) * (1 + 1e-9))
+    return indefinite, triangle & ~indefinite, ev
+
+
+def _eigenvalues3(a: float, b: float, c: float, d: float, e: float, f: float
+                  ) -> tuple[float, float, float]:
+    """Ascending eigenvalues of the symmetric ``[[a, d, f], [d, b, e], [f, e, c]]`` in closed
+    form (the trigonometric solution of the characteristic cubic; O. K. Smith, 1961)."""
+    off = d * d + e * e + f * f
+    if off == 0:
+        lo, mid, hi = sorted((a, b, c))
+        return lo, mid, hi
+    q = (a + b + c) / 3
+    p = math.sqrt(((a - q) ** 2 + (b - q) ** 2 + (c - q) ** 2 + 2 * off) / 6)
+    if p == 0:
+        return q, q, q
+    a, b, c = (a - q) / p, (b - q) / p, (c - q) / p
+    d, e, f = d / p, e / p, f / p
+    r = (a * (b * c - e * e) - d * (d * c - e * f) + f * (d * e - b * f)) / 2
+    phi = math.acos(min(1.0, max(-1.0, r))) / 3
+    hi = q + 2 * p * math.cos(phi)
+    lo = q + 2 * p * math.cos(phi + 2 * math.pi / 3)
+    return lo, 3 * q - hi - lo, hi
+
+
+def _all_hold(conditions: tuple, results: tuple) -> bool:
+    """Whether every condition holds at a single point (plain floats: a few microseconds;
+    NaN counts as holding, as in the batch check, and is refused where it is computed)."""
+    k = 0
+    for _, _, kind, bounds, *_ in conditions:
+        if kind == "range":
+            v = float(results[k])
+            k += 1
+            lower, lower_strict, upper, upper_strict = bounds
+            if lower is not None and (v <= lower if lower_strict else v < lower):
+                return False
+            if upper is not None and (v >= upper if upper_strict else v > upper):
+                return False
+            continue
+        if kind == "triangle":
+            lo, mid, hi = sorted(float(x) for x in results[k : k + 3])
+            k += 3
+        else:
+            ixx, iyy, izz, ixy, iyz, izx = (float(x) for x in results[k : k + 6])
+            k += 6
+            lo, mid, hi = _eigenvalues3(ixx, iyy, izz, -ixy, -iyz, -izx)
+            if lo < -1e-9 * max(abs(lo), abs(hi), 1e-300):
+                return False
+        if lo > 0 and hi > (lo + mid) * (1 + 1e-9):
+            return False
+    return True
+
+
+def _condition_problems(model: Any, values: list[np.ndarray], batch: tuple[int, ...],
+                        offset: int = 0) -> tuple[list[np.ndarray], list]:
+    """The items' conditions on the symbolic fields of ``model``'s equations (a thickness
+    positive, a Poisson ratio in range, an inertia matrix positive semi-definite).
+
+    Returns the masks of the points that violate one and the problems, as
+    :meth:`_checked` collects them; at a single point (``batch == ()``) the first
+    violation raises the item's error, naming the item, the field and the value.
+    """
+    kernel = model._condition_kernel
+    if not model._conditions or kernel is None:
+        return [], []
+    with np.errstate(all="ignore"):
+        results = kernel(*values)
+    if not batch and _all_hold(model._conditions, results):  # the common case, in floats
+        return [], []
+    masks, problems, k = [], [], 0
+    for item, field, kind, bounds, error, requirement, names in model._conditions:
+        n = {"range": 1, "triangle": 3}.get(kind, 6)
+        vals, k = results[k : k + n], k + n
+        if kind == "range":
+            v = np.asarray(vals[0], dtype=float)
+            lower, lower_strict, upper, upper_strict = bounds
+            with np.errstate(invalid="ignore"):
+                bad = np.zeros(v.shape, bool)
+                if lower is not None:
+                    bad = bad | ((v <= lower) if lower_strict else (v < lower))
+                if upper is not None:
+                    bad = bad | ((v >= upper) if upper_strict else (v > upper))
+        else:
+            indefinite, triangle, ev = _inertia_checks(vals, kind)
+            bad = indefinite | triangle
+        if not bad.any():
+            continue
+        texts = []
+        for index in np.argwhere(bad)[:3]:
+            index = tuple(index)
+            if kind == "range":
+                what = f"{field} {requirement}, got {float(v[index]):.6g}"
+            else:
+                moments = ", ".join(f"{e:.6g}" for e in ev[index])
+                what = (f"inertia matrix is not positive semi-definite (eigenvalues "
+                        f"{moments})" if indefinite[index] else
+                        f"principal moments of inertia {moments} violate the triangle "
+                        "inequality: no body has them")
+            at = model._point(values, names, bad.shape, index, offset)
+            if not batch:
+                raise _condition_error(error)(item, f"{what} (model {model.name!r}, at {at})")
+            texts.append((_condition_error(error), f"item {item!r}: {what} at {at}"))
+        masks.append(bad)
+        problems.append((texts, int(bad.sum()) * int(np.prod(batch) // max(bad.size, 1))))
+    return masks, problems
 
 
 class _NumericCore:
@@ -351,6 +500,8 @@ class _NumericCore:
     _speed_powers: dict[str, tuple[int, ...]] | None
     _rows: list[int] | None
     _cols: list[int] | None
+    _conditions: tuple
+    _condition_kernel: Callable[..., tuple] | None
 
     def _error(self, cls: type[ModelError], problem: str) -> ModelError:
         """An exception ``cls`` whose message starts with the model name."""
@@ -485,6 +636,11 @@ class _NumericCore:
                 d[n] = d[n][..., rows, :]
         return Matrices(**d)
 
+    def _condition_problems(self, values: list[np.ndarray], batch: tuple[int, ...],
+                            offset: int = 0) -> tuple[list[np.ndarray], list]:
+        """The items' conditions on their symbolic fields (:func:`_condition_problems`)."""
+        return _condition_problems(self, values, batch, offset)
+
     def _checked(self, values: list[np.ndarray], batch: tuple[int, ...], needs: Iterable[str],
                  offset: int = 0, solve: bool = True
                  ) -> tuple[Matrices, np.ndarray | None, list]:
@@ -495,8 +651,9 @@ class _NumericCore:
         problems found, ``(error class, [descriptions of up to 3 points], count)``.  At a
         single point (``batch == ()``) the first problem is raised instead.
         """
+        masks, problems = self._condition_problems(values, batch, offset)
         mats = self._select(self._evaluate(values))
-        problems, masks, fixed = [], [], {}
+        fixed = {}
         for name in needs:
             m = getattr(mats, name)
             if name == "M":
@@ -601,8 +758,7 @@ class _NumericCore:
         (say) too large for double precision although ``M`` itself is regular."""
         with np.errstate(all="ignore"):
             sv = np.linalg.svd(M, compute_uv=False)
-        regular = np.isfinite(sv).all() and bool(
-            np.all(sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+        regular = np.isfinite(sv).all() and bool(np.all(~_singular_scaled(M)))
         if not (regular and np.isfinite(B).all()):
             return self._error(SingularMassError, self._singular_message(M, values))
         at = self._point(values, self._depends["M"], M.shape[:-2],
@@ -615,9 +771,7 @@ class _NumericCore:
             "point (rescale the units), the symbolic equations are exact"))
 
     def _singular_message(self, M: np.ndarray, values: list[np.ndarray]) -> str:
-        with np.errstate(all="ignore"):
-            smallest = np.linalg.svd(M, compute_uv=False)
-        bad = ~(smallest[..., -1] > smallest[..., 0] * M.shape[-1] * np.finfo(float).eps)
+        bad = _singular_scaled(M)
         index = tuple(np.argwhere(bad)[0]) if bad.any() else tuple(0 for _ in M.shape[:-2])
         return "mass matrix M is singular at " + self._point(
             values, self._depends["M"], M.shape[:-2], index
@@ -632,7 +786,9 @@ class ModelSpec(NamedTuple):
     ``depends``, the parameters each matrix depends on; ``zero``, the matrices that
     are identically zero; ``kernel(*values)``, the matrices at one point; ``speed``,
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
-    ``unused``, names accepted without effect.
+    ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
+    kind, bounds, error, requirement, parameter names)`` of what the items require of
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
     """
 
     name: str
@@ -648,13 +804,16 @@ class ModelSpec(NamedTuple):
     speed_powers: dict | None = None
     speed_kernel: Callable[..., tuple[list[np.ndarray], ...]] | None = None
     unused: tuple = ()
+    conditions: tuple = ()
+    condition_kernel: Callable[..., tuple] | None = None
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
         """The spec of a generated module's (or compiled source's) global names."""
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
-                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"])
+                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
 
 
 class NumericModel(_NumericCore):
@@ -707,7 +866,9 @@ class NumericModel(_NumericCore):
 
     def __init__(self, spec: ModelSpec):
         (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused) = spec
+         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
+        self._conditions = tuple(conditions)
+        self._condition_kernel = condition_kernel
         self.name = name
         self.parameter_table = tuple(tuple(p) for p in parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
@@ -837,19 +998,40 @@ class NumericModel(_NumericCore):
         None where a result is not finite or M is not symmetric positive definite: the
         general path then names the problem.
         """
+        self._condition_problems(values, ())  # a violated condition raises here
         with np.errstate(all="ignore"):
-            mats = self._select(self._evaluate(values))
+            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
             M = mats.M
             nv = M.shape[0]
             M_inv = self._constant_mass_inverse(M) if nv else None
             if nv and M_inv is None and not _positive_definite(M):
                 return None
-            rhs = self._mass_rhs(mats)
-            stacked = np.hstack(rhs)
+            has_g = "G" not in self._zero
+            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
+                                [mats.K, mats.C, mats.F])
             X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            A, B, C, D = self._assemble(mats, _split_columns(X, [r.shape[1] for r in rhs]))
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows here
-            if not all(np.isfinite(m).all() for m in (A, B, C, D)):
+            # _assemble's blocks, written in place (a point needs no broadcasting)
+            nq, nu = mats.R.shape[1], mats.F.shape[1]
+            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
+            A = np.empty((nq + nv, nq + nv))
+            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
+            np.negative(MK, out=A[nq:, :nq])
+            np.negative(MC, out=A[nq:, nq:])
+            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
+            if "Ca" not in self._zero:
+                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
+            B = np.zeros((nq + nv, nu))
+            if has_g:
+                MG = X[:, nq + nv + nu :]
+                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
+                D = D + Cv @ MG
+            else:
+                B[nq:] = MF
+            C = np.empty((Cq.shape[0], nq + nv))
+            C[:, :nq], C[:, nq:] = Cq, Cv
+            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
+            # sum (which may also overflow for finite entries: the general path decides)
+            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
                 return None
             return StateSpaceMatrices(A, B, C, D)
 
@@ -1027,6 +1209,11 @@ def _kernel(m, c, k, g):
 
 
 _speed_kernel = None
+
+
+def _condition_kernel(m, c, k, g):
+    """The values the items' conditions bound (see ``_CONDITIONS``)."""
+    return (m,)
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

@@ -22,6 +22,7 @@ from ..errors import (
     ParameterError,
     SingularMassError,
 )
+from ._condition_checks import _condition_problems
 
 #: The matrices of the structured form, in the order of :class:`Matrices`.
 MATRIX_NAMES = ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
@@ -83,6 +84,20 @@ def _block(rows: list[list[np.ndarray]]) -> np.ndarray:
     )
 
 
+def _singular_scaled(M: np.ndarray) -> np.ndarray:
+    """Where ``M (..., n, n)`` is singular to rounding once scaled to a unit diagonal
+    (``D M D``, ``D = diag(M)^-1/2``: the units of the coordinates do not matter, so a
+    1e-160 kg body beside a 1 kg one is regular); a zero or negative diagonal entry is
+    singular.  Boolean array of the batch shape."""
+    with np.errstate(all="ignore"):
+        d = np.diagonal(M, axis1=-2, axis2=-1)
+        ok = np.all(d > 0, axis=-1) & np.isfinite(M).all(axis=(-2, -1))
+        s = 1.0 / np.sqrt(np.where(d > 0, d, 1.0))
+        scaled = np.where(ok[..., None, None], M * s[..., :, None] * s[..., None, :], 0.0)
+        sv = np.linalg.svd(scaled, compute_uv=False)
+        return ~(ok & (sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+
+
 def _split_columns(X: np.ndarray, widths: list[int]) -> list[np.ndarray]:
     """``X (..., n, sum(widths))`` cut into column blocks of the given widths."""
     out, start = [], 0
@@ -142,6 +157,8 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             low, high = ev[..., 0], np.abs(ev).max(axis=-1)
             negative = low < -1e-10 * high
             singular = ~negative & (low <= high * n * np.finfo(float).eps)
+            if singular.any():  # or only badly scaled (a 1e-160 kg body beside a 1 kg one)
+                singular &= _singular_scaled(sym)
         else:  # not a mass matrix of symeom's; only regularity can be tested
             sv = np.linalg.svd(safe, compute_uv=False)
             low, negative = sv[..., -1], np.zeros(code.shape, bool)
@@ -149,7 +166,6 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     code = np.where(finite & negative, 2, code)
     code = np.where(finite & singular, 3, code)
     return code, low
-
 
 
 class _NumericCore:
@@ -169,6 +185,8 @@ class _NumericCore:
     _speed_powers: dict[str, tuple[int, ...]] | None
     _rows: list[int] | None
     _cols: list[int] | None
+    _conditions: tuple
+    _condition_kernel: Callable[..., tuple] | None
 
     def _error(self, cls: type[ModelError], problem: str) -> ModelError:
         """An exception ``cls`` whose message starts with the model name."""
@@ -303,6 +321,11 @@ class _NumericCore:
                 d[n] = d[n][..., rows, :]
         return Matrices(**d)
 
+    def _condition_problems(self, values: list[np.ndarray], batch: tuple[int, ...],
+                            offset: int = 0) -> tuple[list[np.ndarray], list]:
+        """The items' conditions on their symbolic fields (:func:`_condition_problems`)."""
+        return _condition_problems(self, values, batch, offset)
+
     def _checked(self, values: list[np.ndarray], batch: tuple[int, ...], needs: Iterable[str],
                  offset: int = 0, solve: bool = True
                  ) -> tuple[Matrices, np.ndarray | None, list]:
@@ -313,8 +336,9 @@ class _NumericCore:
         problems found, ``(error class, [descriptions of up to 3 points], count)``.  At a
         single point (``batch == ()``) the first problem is raised instead.
         """
+        masks, problems = self._condition_problems(values, batch, offset)
         mats = self._select(self._evaluate(values))
-        problems, masks, fixed = [], [], {}
+        fixed = {}
         for name in needs:
             m = getattr(mats, name)
             if name == "M":
@@ -419,8 +443,7 @@ class _NumericCore:
         (say) too large for double precision although ``M`` itself is regular."""
         with np.errstate(all="ignore"):
             sv = np.linalg.svd(M, compute_uv=False)
-        regular = np.isfinite(sv).all() and bool(
-            np.all(sv[..., -1] > sv[..., 0] * M.shape[-1] * np.finfo(float).eps))
+        regular = np.isfinite(sv).all() and bool(np.all(~_singular_scaled(M)))
         if not (regular and np.isfinite(B).all()):
             return self._error(SingularMassError, self._singular_message(M, values))
         at = self._point(values, self._depends["M"], M.shape[:-2],
@@ -433,9 +456,7 @@ class _NumericCore:
             "point (rescale the units), the symbolic equations are exact"))
 
     def _singular_message(self, M: np.ndarray, values: list[np.ndarray]) -> str:
-        with np.errstate(all="ignore"):
-            smallest = np.linalg.svd(M, compute_uv=False)
-        bad = ~(smallest[..., -1] > smallest[..., 0] * M.shape[-1] * np.finfo(float).eps)
+        bad = _singular_scaled(M)
         index = tuple(np.argwhere(bad)[0]) if bad.any() else tuple(0 for _ in M.shape[:-2])
         return "mass matrix M is singular at " + self._point(
             values, self._depends["M"], M.shape[:-2], index

@@ -43,6 +43,8 @@ from ..errors import ParameterError
 from ..parameters import item_symbols
 from ..symbolic.equations import Equations
 from ..symbolic.speed import speed_polynomial
+from ._condition_checks import CONDITION_RUNTIME
+from ._condition_source import condition_source
 from ._evaluation import (
     _RESERVED,
     _block,
@@ -51,6 +53,7 @@ from ._evaluation import (
     _mass_problems,
     _NumericCore,
     _real_values,
+    _singular_scaled,
     _sort_eigenvalues,
     _split_columns,
 )
@@ -73,6 +76,7 @@ _RUNTIME = (
     _errors.NonFiniteError,
     _errors.SingularMassError,
     _errors.InertiaError,
+    _errors.MaterialError,
     _errors.ModelWarning,
     _errors.BadPointsWarning,
     Matrices,
@@ -87,7 +91,9 @@ _RUNTIME = (
     _eigvals_deflated,
     _split_columns,
     _real_values,
+    _singular_scaled,
     _mass_problems,
+    *CONDITION_RUNTIME,
     _NumericCore,
     ModelSpec,
     NumericModel,
@@ -401,13 +407,15 @@ def _source(eqs: Equations, *, allow_undeclared: bool, speed: str | None = "u") 
     out.append(f"_ZERO = {tuple(zero)!r}")
     out.append(f"_SPEED_POWERS = {speed_powers!r}")
     out.append(f"_UNUSED = {tuple(dropped_symbols(eqs, table))!r}")
-    out += ["", ""]
+    conditions, ckernel = condition_source(eqs, table, printer)
+    out += [*conditions, "", ""]
     out.append(_runtime_source().rstrip())
     out += ["", ""]
     out += kernel
     out += ["", ""]
     out += skernel
     out += ["", ""]
+    out += [*ckernel, "", ""]
     out.append(_API)
     text = "\n".join(out).rstrip() + "\n"
     compile(text, "<symeom generated>", "exec")  # fail here, not at import, on a bug

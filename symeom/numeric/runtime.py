@@ -20,6 +20,10 @@ What is checked
   need all of them, a :meth:`NumericModel.subsystem` only its own rows and
   columns.  The mass matrix must be finite, positive semi-definite (a negative
   mass gives an :class:`~symeom.errors.InertiaError`) and regular.
+* What the items require of their symbolic fields (a thickness positive, a
+  Poisson ratio in range, an inertia matrix positive semi-definite: the
+  ``conditions`` of the equations) is checked before every result, with the
+  item's own error class naming the item, the field and the value.
 * At a single point a failed check raises, naming the matrix and the
   parameter values.  In a batch the bad points are NaN in every result and one
   :class:`~symeom.errors.BadPointsWarning` names them; the other points are
@@ -44,7 +48,6 @@ from ._evaluation import (
     _block,
     _NumericCore,
     _sort_eigenvalues,
-    _split_columns,
 )
 from .eigen import _eigvals_deflated
 
@@ -62,7 +65,9 @@ class ModelSpec(NamedTuple):
     ``depends``, the parameters each matrix depends on; ``zero``, the matrices that
     are identically zero; ``kernel(*values)``, the matrices at one point; ``speed``,
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
-    ``unused``, names accepted without effect.
+    ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
+    kind, bounds, error, requirement, parameter names)`` of what the items require of
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
     """
 
     name: str
@@ -78,13 +83,16 @@ class ModelSpec(NamedTuple):
     speed_powers: dict | None = None
     speed_kernel: Callable[..., tuple[list[np.ndarray], ...]] | None = None
     unused: tuple = ()
+    conditions: tuple = ()
+    condition_kernel: Callable[..., tuple] | None = None
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
         """The spec of a generated module's (or compiled source's) global names."""
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
-                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"])
+                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
 
 
 def _positive_definite(M: np.ndarray) -> bool:
@@ -147,7 +155,9 @@ class NumericModel(_NumericCore):
 
     def __init__(self, spec: ModelSpec):
         (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused) = spec
+         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
+        self._conditions = tuple(conditions)
+        self._condition_kernel = condition_kernel
         self.name = name
         self.parameter_table = tuple(tuple(p) for p in parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
@@ -277,19 +287,40 @@ class NumericModel(_NumericCore):
         None where a result is not finite or M is not symmetric positive definite: the
         general path then names the problem.
         """
+        self._condition_problems(values, ())  # a violated condition raises here
         with np.errstate(all="ignore"):
-            mats = self._select(self._evaluate(values))
+            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
             M = mats.M
             nv = M.shape[0]
             M_inv = self._constant_mass_inverse(M) if nv else None
             if nv and M_inv is None and not _positive_definite(M):
                 return None
-            rhs = self._mass_rhs(mats)
-            stacked = np.hstack(rhs)
+            has_g = "G" not in self._zero
+            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
+                                [mats.K, mats.C, mats.F])
             X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            A, B, C, D = self._assemble(mats, _split_columns(X, [r.shape[1] for r in rhs]))
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows here
-            if not all(np.isfinite(m).all() for m in (A, B, C, D)):
+            # _assemble's blocks, written in place (a point needs no broadcasting)
+            nq, nu = mats.R.shape[1], mats.F.shape[1]
+            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
+            A = np.empty((nq + nv, nq + nv))
+            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
+            np.negative(MK, out=A[nq:, :nq])
+            np.negative(MC, out=A[nq:, nq:])
+            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
+            if "Ca" not in self._zero:
+                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
+            B = np.zeros((nq + nv, nu))
+            if has_g:
+                MG = X[:, nq + nv + nu :]
+                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
+                D = D + Cv @ MG
+            else:
+                B[nq:] = MF
+            C = np.empty((Cq.shape[0], nq + nv))
+            C[:, :nq], C[:, nq:] = Cq, Cv
+            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
+            # sum (which may also overflow for finite entries: the general path decides)
+            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
                 return None
             return StateSpaceMatrices(A, B, C, D)
 

@@ -109,9 +109,6 @@ class Frac:
         return Frac(self.field, lift(self.num, self.den, den) + lift(other.num, other.den, den),
                     den)
 
-    def __sub__(self, other: Frac) -> Frac:
-        return self + (-other)
-
     def inverse(self) -> Frac:
         """``1 / self`` (the numerator is factored into new denominator factors)."""
         coeff, factors = self.field.factor(self.num)
@@ -263,10 +260,7 @@ class FactoredField:
         return Frac(self, self.ring.from_dict(acc) if acc else self.ring.zero, den)
 
     def sum(self, terms: list[Frac]) -> Frac:
-        return self._sum(terms) if terms else self.zero()
-
-    def zero(self) -> Frac:
-        return Frac(self, self.ring.zero, {})
+        return self._sum(terms) if terms else Frac(self, self.ring.zero, {})
 
     # ------------------------------------------------------------ factors
     def factor(self, p: PolyElement) -> tuple:
