@@ -237,20 +237,25 @@ def _balanced(A: np.ndarray) -> np.ndarray:
     return B
 
 
-def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
-    """Eigenvalues of one real square matrix, its ignorable states removed as exact zeros.
+def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
+               ) -> tuple[np.ndarray, int]:
+    """``(B, z)``: the number ``z`` of structural zero roots of one real square matrix and
+    a matrix ``B`` (size ``n - z``) whose eigenvalues are the other roots.
 
-    A state whose column (nothing depends on it: a lateral position) or whose row (it
-    depends on nothing and is fixed) vanishes carries a zero root exactly, and removing
-    its row and column leaves the other roots unchanged (block triangular).  Removing
-    one can free the next (the heading, once the lateral position is gone).  "Vanishes"
-    means entries at rounding level, at most ``rtol`` of the largest entry: a structural
-    zero, never a small physical root (a soft mode has a column of order one).  A null
-    space at the same rounding level that is not along the states (an ignorable
-    combination of coordinates) is then deflated by restricting the matrix to its
-    orthogonal complement (Kublanovskaya); the threshold ``rtol`` (16 ulps, not scaled
-    with the size) stays far below the smallest singular value of a stiff model's soft
-    mode (a long beam's first bending mode: 1e-13 of the largest)."""
+    This is symeom's one rank decision on structural zero roots (the eigenvalues of
+    compiled models, :mod:`symeom.analysis.deflation`, the stability and crossing
+    searches and the report all use it).  A state whose column (nothing depends on it:
+    a lateral position) or whose row (it depends on nothing and is fixed) vanishes
+    carries a zero root exactly, and removing its row and column leaves the other roots
+    unchanged (block triangular).  Removing one can free the next (the heading, once the
+    lateral position is gone).  "Vanishes" means entries at rounding level, at most
+    ``rtol`` of the largest entry: a structural zero, never a small physical root (a
+    soft mode has a column of order one).  A null space at the same rounding level that
+    is not along the states (an ignorable combination of coordinates) is then deflated
+    by restricting the matrix to its orthogonal complement (Kublanovskaya); the
+    threshold ``rtol`` (16 ulps, not scaled with the size) stays far below the smallest
+    singular value of a stiff model's soft mode (a long beam's first bending mode: 1e-13
+    of the largest).  ``A`` is balanced first (exact powers of two)."""
     B = _balanced(A)
     zeros = 0
     while B.shape[0]:
@@ -271,6 +276,13 @@ def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.n
         W = vh[: n - k].T  # B restricted to the complement of its null space
         B = W.T @ B @ W
         zeros += k
+    return B, zeros
+
+
+def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
+    """Eigenvalues of one real square matrix, its structural zero roots exact zeros
+    (:func:`_deflation` decides which) after the others."""
+    B, zeros = _deflation(A, rtol)
     rest = np.linalg.eigvals(B) if B.shape[0] else np.zeros(0)
     return np.concatenate([rest.astype(complex), np.zeros(zeros, dtype=complex)])
 

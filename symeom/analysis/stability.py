@@ -9,6 +9,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ._core import batched_eigvals, finite_eigvals, is_compiled_model, state_matrix
+from .deflation import structural_zero_count
 from .modal import modal_order
 
 __all__ = ["CriticalSpeed", "critical_speed", "stability_margin", "structural_zero_roots"]
@@ -27,48 +28,32 @@ def _max_real(s: np.ndarray, zero_tol: float, zeros: np.ndarray | None = None) -
     return np.where(np.isnan(s).any(axis=-1), np.nan, out) if s.shape[-1] else out
 
 
-def structural_zero_roots(A: np.ndarray, rtol: float = 1e-11) -> np.ndarray:
+def structural_zero_roots(A: np.ndarray) -> np.ndarray:
     """Number of structural zero eigenvalues of ``A`` (per matrix of a stack).
 
-    That is the dimension of the generalized null space ``ker A^n``, found by rank
-    tests: ``ker A`` from the singular values of ``A``, then ``ker A^(k+1) =
-    ker((I - N_k N_k^H) A)`` until it stops growing.  Each test counts singular values
-    below ``rtol * n * ||A||`` (of the balanced ``A``), so it does not depend on the
-    scale of the numbers.  Rounding moves a defective pair of zero roots to about
-    ``sqrt(eps ||A||)``, far above any fixed tolerance on the eigenvalues, but leaves
-    the singular values at ``eps ||A||``: an ignorable lateral position and heading of a
+    The count is :func:`~symeom.analysis.deflation.structural_zero_count`, the rule
+    that also deflates the compiled models' eigenvalues (states whose row or column
+    vanishes at rounding level, then a null space at 16 ulps of the balanced ``A``).
+    Rounding moves a defective pair of zero roots to about ``sqrt(eps ||A||)``, far
+    above any fixed tolerance on the eigenvalues, but leaves the matrix entries and
+    singular values at ``eps ||A||``: an ignorable lateral position and heading of a
     vehicle, say, are found for what they are.
 
     Parameters
     ----------
     A : ndarray, shape ``S + (n, n)``
-    rtol : float
-        Relative tolerance of the rank tests.
 
     Returns
     -------
     ndarray of int, shape ``S`` (0 where ``A`` is not finite)
     """
-    from scipy.linalg import matrix_balance
-
     A = np.asarray(A, dtype=float)
     n = A.shape[-1]
     flat = A.reshape((-1, n, n))
     out = np.zeros(flat.shape[0], dtype=int)
     for k, a in enumerate(flat):
-        if n == 0 or not np.isfinite(a).all():
-            continue
-        a = matrix_balance(a, permute=False, separate=False)[0]
-        tol = rtol * n * max(np.linalg.norm(a, 2), np.finfo(float).tiny)
-        basis = np.zeros((n, 0))
-        while basis.shape[1] < n:
-            proj = a - basis @ (basis.T @ a)
-            _, sv, vt = np.linalg.svd(proj)
-            dim = int(np.sum(sv <= tol))
-            if dim <= basis.shape[1]:
-                break
-            basis = vt[n - dim :].T
-        out[k] = basis.shape[1]
+        if n and np.isfinite(a).all():
+            out[k] = structural_zero_count(a)
     return out.reshape(A.shape[:-2])
 
 

@@ -54,7 +54,7 @@ from ._evaluation import (
     _sort_eigenvalues,
     _split_columns,
 )
-from .eigen import _balanced, _deflated_one, _eigvals_deflated
+from .eigen import _balanced, _deflated_one, _deflation, _eigvals_deflated
 from .runtime import (
     MATRIX_NAMES,
     Matrices,
@@ -83,6 +83,7 @@ _RUNTIME = (
     _positive_definite,
     _sort_eigenvalues,
     _balanced,
+    _deflation,
     _deflated_one,
     _eigvals_deflated,
     _split_columns,
