@@ -129,9 +129,9 @@ def test_symbolic_bicycle_in_joint_coordinates():
     values["v"] = 5.0
     s = eig(eqs, **values)
     nonzero = s[np.abs(s) > 1e-6]
-    want = np.sort_complex(np.array([-0.775341882195811 + 4.46486771378819j,
-                                     -0.775341882195811 - 4.46486771378819j,
-                                     -0.322866429004106, -14.0783896927981]))
+    from meijaard2007 import ROOTS_V5
+
+    want = np.sort_complex(ROOTS_V5)
     np.testing.assert_allclose(np.sort_complex(nonzero), want, rtol=1e-8)
 
 

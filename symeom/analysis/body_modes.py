@@ -18,6 +18,7 @@ import sympy as sp
 
 from ..errors import ModelError, ModelWarning
 from ..parameters import to_sympy
+from .deflation import nonzero_modes
 from .modal import modal_order
 
 __all__ = ["BodyModes", "body_mode_motions"]
@@ -101,7 +102,8 @@ def body_maps(eqs, coordinates=None, **params: float
     return names, locs, T
 
 
-def body_mode_motions(eqs, compiled=None, coordinates=None, **params: float) -> BodyModes:
+def body_mode_motions(eqs, compiled=None, coordinates=None, *, deflate: bool = False,
+                      **params: float) -> BodyModes:
     """Every body's motion in every mode of ``eqs`` at ``params``.
 
     Parameters
@@ -112,6 +114,9 @@ def body_mode_motions(eqs, compiled=None, coordinates=None, **params: float) -> 
         ``eqs.compile()`` (compiled again when not given).
     coordinates : list, optional
         The coordinate specs of the derivation (see :func:`body_maps`).
+    deflate : bool, default False
+        Leave out the structural zero roots (rigid-body positions, headings): the
+        modes of :func:`~symeom.analysis.deflation.nonzero_modes` only.
     **params
         Parameter values (the others at their defaults).
 
@@ -122,7 +127,10 @@ def body_mode_motions(eqs, compiled=None, coordinates=None, **params: float) -> 
     compiled = eqs.compile() if compiled is None else compiled
     names, locs, T = body_maps(eqs, coordinates, **params)
     A = np.asarray(compiled.state_space(**params).A, dtype=float)
-    lam, V = np.linalg.eig(A)
+    if deflate:
+        lam, V, _ = nonzero_modes(A)
+    else:
+        lam, V = np.linalg.eig(A)
     order = modal_order(lam)
     lam, V = lam[order], V[:, order]
     nq = T.shape[2]

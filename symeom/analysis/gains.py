@@ -14,6 +14,7 @@ import numpy as np
 import scipy.linalg
 
 from ._core import as_linear_system, linear_system, resolve_indices
+from .deflation import nonzero_modes
 from .modal import IMAG_TOL, modal_order
 
 __all__ = ["ModeShapes", "dc_gain", "hankel_singular_values", "mode_shapes",
@@ -72,6 +73,7 @@ def mode_shapes(
     coordinates: Sequence[str | int] | None = None,
     *,
     imag_tol: float = IMAG_TOL,
+    deflate: bool = False,
     **params: Any,
 ) -> ModeShapes:
     """Mode shapes on the position coordinates, largest entry scaled to 0.5 (EoM).
@@ -84,6 +86,9 @@ def mode_shapes(
         if there are none, the first ``n/2`` states (``n`` even) or all states (``n`` odd).
     imag_tol : float
         Real-root tolerance used for ordering.
+    deflate : bool, default False
+        Leave out the structural zero roots (rigid-body positions, headings): the
+        modes of :func:`~symeom.analysis.deflation.nonzero_modes` only.
     **params
         Scalar parameter values of a compiled model.
 
@@ -105,7 +110,10 @@ def mode_shapes(
     """
     lin = linear_system(sys_or_compiled, [], [], **params)  # only A is needed
     lin.require_unbatched("mode_shapes")
-    lam, V = np.linalg.eig(lin.A)
+    if deflate:
+        lam, V, _ = nonzero_modes(lin.A)
+    else:
+        lam, V = np.linalg.eig(lin.A)
     order = modal_order(lam, imag_tol)
     lam, V = lam[order], V[:, order]
     if coordinates is None:

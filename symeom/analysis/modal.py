@@ -23,6 +23,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ._core import state_matrix
+from .deflation import nonzero_roots
 
 __all__ = [
     "ModalRow",
@@ -355,8 +356,8 @@ def _eigvals_unbatched(sys: Any, what: str, **params: Any) -> np.ndarray:
     return np.linalg.eigvals(A)
 
 
-def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, **params: Any
-                ) -> ModalTable:
+def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, deflate: bool = False,
+                **params: Any) -> ModalTable:
     """Eigenvalue table (thesis Tables B.1-B.4 conventions) of a linear system.
 
     Parameters
@@ -366,6 +367,10 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, **params: A
     imag_tol : float
         Roots with ``|Im(s)| <= imag_tol`` (default 1e-10, the thesis value) are real:
         NaN natural frequency, damping ratio and period.
+    deflate : bool, default False
+        Leave out the structural zero roots (rigid-body positions, headings, which
+        rounding shows as roots of order ``sqrt(eps ||A||)``): the rows of
+        :func:`~symeom.analysis.deflation.nonzero_roots` only.
     **params
         Scalar parameter values of a compiled model (e.g. ``u=50``).
 
@@ -385,6 +390,12 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, **params: A
     >>> round(float(tab.zeta[0]), 12), round(float(tab.tau_s[0]), 12)
     (0.1, 5.0)
     """
-    s = _eigvals_unbatched(sys_or_compiled, "modal_table", **params)
+    if deflate:
+        A = state_matrix(sys_or_compiled, **params)
+        if A.ndim > 2:
+            _eigvals_unbatched(sys_or_compiled, "modal_table", **params)  # the error
+        s = nonzero_roots(A)
+    else:
+        s = _eigvals_unbatched(sys_or_compiled, "modal_table", **params)
     s = s[modal_order(s, imag_tol)]
     return ModalTable(s, dict(params), imag_tol)

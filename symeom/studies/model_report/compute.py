@@ -19,9 +19,8 @@ from ...analysis import (
 )
 from ...analysis.body_modes import BodyModes, body_mode_motions
 from ...analysis.crossings import Crossing, stability_crossings, tracked_roots
-from ...analysis.deflation import steady_state_gain
+from ...analysis.deflation import steady_state_gain, structural_zero_count
 from ...analysis.screw import ScrewAxis, rotation_centres
-from ...analysis.stability import structural_zero_roots
 from ...errors import ModelError
 from ...parameters import to_sympy
 from .drawing import Drawing, draw_model
@@ -54,13 +53,13 @@ class ModelReport:
     crossings : list of Crossing
         Every stability crossing, refined.
     modal : ModalTable
-        EoM's modal table at the point.
+        EoM's modal table at the point, the structural zero roots left out.
     structural_zeros : int
         Number of structural zero roots at the point (counted apart).
     shapes : ModeShapes
-        Mode shapes on the coordinates (largest entry 0.5).
+        Mode shapes on the coordinates (largest entry 0.5), one per row of ``modal``.
     body_modes : BodyModes or None
-        Body motions per mode (None with ``notes["centres"]`` saying why).
+        Body motions per mode of ``modal`` (None with ``notes["centres"]`` saying why).
     centres : list of list of ScrewAxis
         Rotation centre of each body (inner) in each mode (outer).
     frequency : FrequencyResponse or None
@@ -145,8 +144,10 @@ def _pairs(eqs, nf: int) -> list[tuple[int, int]]:
 
 
 def _duration(roots: np.ndarray) -> float:
-    """Five times the slowest time constant of the stable roots (or three periods) [s]."""
-    r = roots[np.abs(roots) > 1e-8 * max(1.0, np.abs(roots).max(initial=1.0))]
+    """Five times the slowest time constant of the stable roots (or three periods) [s],
+    within 20 and 50000 times the fastest one; ``roots`` without the structural zeros."""
+    r = np.asarray(roots, dtype=complex)
+    r = r[np.isfinite(r) & (r != 0)]
     if r.size == 0:
         return 1.0
     slow = []
@@ -187,10 +188,10 @@ def compute_report(eqs, point: dict, sweep_parameter: str | None, sweep_values,
     point = {k: float(v) for k, v in point.items() if k in known}
     notes: dict[str, str] = {}
     say("modes at the reported point")
-    table = modal_table(compiled, **point)
+    table = modal_table(compiled, deflate=True, **point)
     A = np.asarray(compiled.state_space(**point).A, dtype=float)
-    zeros = int(structural_zero_roots(A)) if A.size else 0
-    shapes = mode_shapes(compiled, **point)
+    zeros = structural_zero_count(A)
+    shapes = mode_shapes(compiled, deflate=True, **point)
 
     values = np.asarray(sweep_values, dtype=float) if sweep_parameter else np.zeros(0)
     roots = np.zeros((0, A.shape[0]), complex)
@@ -206,7 +207,7 @@ def compute_report(eqs, point: dict, sweep_parameter: str | None, sweep_values,
     body = None
     centres: list[list[ScrewAxis]] = []
     try:
-        body = body_mode_motions(eqs, compiled, coordinates, **point)
+        body = body_mode_motions(eqs, compiled, coordinates, deflate=True, **point)
         centres = rotation_centres(body.locations, body.motions, body.length)
     except ModelError as e:
         notes["centres"] = str(e)

@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from ..html import HtmlReport, readable
+from ..html import HtmlReport, Markup, readable
+from ..latex_names import name_markup
 from .animation import animation_html
 from .drawing import isometric_figure
 from .tables import item_rows, numeric_matrices
@@ -43,9 +44,9 @@ def _mode_label(r, k: int) -> str:
 
 
 def _modes_to_show(r) -> list[int]:
-    lam = np.asarray(r.modal.eigenvalues)
-    scale = max(1.0, float(np.abs(lam).max(initial=1.0)))
-    return [k for k, s in enumerate(lam) if s.imag >= 0 and abs(s) > 1e-9 * scale]
+    """One row per real root and per pair (``+Im`` member); the modal table holds no
+    structural zero root."""
+    return [k for k, s in enumerate(np.asarray(r.modal.eigenvalues)) if s.imag >= 0]
 
 
 def render_page(r, out: Path | None, label: str) -> HtmlReport:
@@ -64,8 +65,9 @@ def render_page(r, out: Path | None, label: str) -> HtmlReport:
 
     page.heading("The model", anchor="model")
     if eqs.system is not None:
-        page.table(["type", "name", "bodies", "location(s) [m]"], item_rows(eqs.system),
-                   "Items (items.csv)")
+        items = [[kind, Markup(name_markup(name)), *rest]
+                 for kind, name, *rest in item_rows(eqs.system)]
+        page.table(["type", "name", "bodies", "location(s) [m]"], items, "Items (items.csv)")
         page.figure(isometric_figure(r.drawing), "drawing", "The model from its items' "
                     "geometry (axonometric view)")
     free = sorted(s.name for s in eqs.free_symbols)
@@ -92,6 +94,7 @@ def render_page(r, out: Path | None, label: str) -> HtmlReport:
     page.heading("Static equilibrium", anchor="statics")
     pre = r.tables["preloads"][1]
     if pre:
+        pre = [[Markup(name_markup(item)), *rest] for item, *rest in pre]
         page.table(["item", "row", "preload [N or N m]"], pre, "Preloads (preloads.csv): "
                    "rows in EoM's order (forces then moments; lines: tension positive)")
     else:
