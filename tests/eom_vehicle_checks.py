@@ -5,8 +5,8 @@
 * :func:`assert_roots_close` - two root sets equal after pairing;
 * :func:`assert_symbolic_equals_numeric` - the all-symbolic derivation,
   substituted with the defaults, equals the numeric derivation;
-* :func:`yaw_plane_trailer_roots` - an independent hand-derived linear model of a
-  truck with a hinged single-axle trailer (truck_trailer and ellis_benchmark).
+* :func:`yaw_plane_trailer_model` (and its roots) - an independent hand-derived linear
+  model of a truck with a hinged single-axle trailer (truck_trailer and ellis_benchmark).
 """
 
 from __future__ import annotations
@@ -57,8 +57,11 @@ def assert_symbolic_equals_numeric(sym_system, num_system, convention: str = "eo
     return sym, num
 
 
-def yaw_plane_trailer_roots(u, a, b, d, e, h, cf, cr, ct, m, I, mt, It) -> np.ndarray:
-    """Roots of the linear truck + single-axle trailer in the yaw plane, by hand.
+def yaw_plane_trailer_model(u, a, b, d, e, h, cf, cr, ct, m, I, mt, It
+                            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(A, B, c)`` of the linear truck + single-axle trailer in the yaw plane, by hand:
+    ``x' = A x + B delta`` (delta the front tyres' steer angle [rad]) and the hitch
+    angle ``gamma = c x``.
 
     Derivation (small angles, constant forward speed ``u``, lateral tyre force
     ``-C * slip angle``).  Global coordinates: ``y`` (truck mass centre), ``psi``
@@ -83,7 +86,8 @@ def yaw_plane_trailer_roots(u, a, b, d, e, h, cf, cr, ct, m, I, mt, It) -> np.nd
     ``psi_t'' = r' - gamma''``.  Lagrange's equations ``M q'' = Q`` then give the
     4-state model ``x = (v, r, gamma, gamma')``; its roots are the non-zero roots
     of the full model (whose extra zero roots are y, the heading and, with an
-    ``nh_point`` speed constraint, x).
+    ``nh_point`` speed constraint, x).  The steady state of a constant steer angle
+    is ``x = -A^-1 B delta`` (all four states have non-zero roots).
     """
     # q = (y, psi, psi_t); mass matrix from T
     jt = np.array([1.0, -d, -e])  # y_t = jt . q
@@ -105,4 +109,14 @@ def yaw_plane_trailer_roots(u, a, b, d, e, h, cf, cr, ct, m, I, mt, It) -> np.nd
     A = np.zeros((4, 4))
     A[0], A[1], A[3] = rhs[0], rhs[1], rhs[2]
     A[2, 3] = 1.0
-    return np.linalg.eigvals(A)
+    # steer angle delta at the front tyre: its slip is (v + a r)/u - delta, so its force
+    # gains cf delta, applied at the front axle (lever row (1, a, 0))
+    steer = np.linalg.solve(M @ Ta, cf * np.array([1.0, a, 0.0]))
+    B = np.array([steer[0], steer[1], 0.0, steer[2]])
+    return A, B, np.array([0.0, 0.0, 1.0, 0.0])
+
+
+def yaw_plane_trailer_roots(u, a, b, d, e, h, cf, cr, ct, m, I, mt, It) -> np.ndarray:
+    """Roots of :func:`yaw_plane_trailer_model` (the non-zero roots of the full model)."""
+    return np.linalg.eigvals(yaw_plane_trailer_model(u, a, b, d, e, h, cf, cr, ct, m, I, mt,
+                                                     It)[0])

@@ -51,14 +51,27 @@ def test_gains_and_preloads_equal_eom_pkg(name, installed_reports):
     res = _example_report(installed_reports, name, **point)
     want = np.array(case["dc_gain"]["data"], dtype=float).reshape(case["dc_gain"]["shape"])
     if name == "ellis_benchmark":
-        # eom_pkg's minreal gives -0.469 here, but G(s) of the same equations (whose roots
-        # equal eom_pkg's) tends to 1.2648 as s -> 0 (1.25933, 1.26426, 1.26476, 1.26482 at
-        # s = 1e-2 ... 1e-5): check the limit instead (Richardson on s and s/2)
-        ss = res.compiled.state_space()
-        A, B, C, D = (np.asarray(m, float) for m in (ss.A, ss.B, ss.C, ss.D))
-        g = [C @ np.linalg.solve(h * np.eye(A.shape[0]) - A, B) + D for h in (1e-4, 5e-5)]
-        want = 2 * g[1] - g[0]
-        np.testing.assert_allclose(res.gain, want, rtol=1e-6)
+        # eom_pkg's record says -0.469 ("dc_gain_from": "explicit"): -C A^-1 B of its
+        # 6-state explicit model, whose A is singular (the lateral position and the
+        # heading, which Octave's minreal kept: nstates_minreal = 6), so the number is
+        # whatever rounding leaves in the last LU pivot.  Its own descriptor matrices in
+        # the record give G(s) = 1.2593, 1.2642 at s = 1e-2, 1e-3 (below, rounding of the
+        # zero pair takes over), tending to the steady state of the hand yaw-plane model:
+        # the hitch angle per radian of front steer, -c A^-1 B (eom_vehicle_checks).
+        from eom_vehicle_checks import yaw_plane_trailer_model
+
+        p = {q.name: q.default for q in module.PARAMETERS}
+        A, B, c = yaw_plane_trailer_model(p["u"], p["a"], p["b"], p["d"], p["e"],
+                                          p["length"] - p["e"], p["cf"], p["cr"], p["ct"],
+                                          p["m"], p["Izz"], p["mt"], p["Itzz"])
+        want = np.array([[-c @ np.linalg.solve(A, B)]])
+        np.testing.assert_allclose(want, 1.2648, rtol=1e-4)  # the number of the docs
+        np.testing.assert_allclose(res.gain, want, rtol=1e-9)
+        D = case["descriptor"]
+        Ad, Bd, Cd, Dd, Ed = (np.array(D[k]["data"], float).reshape(D[k]["shape"])
+                              for k in "ABCDE")
+        g = [(Cd @ np.linalg.solve(s * Ed - Ad, Bd) + Dd).item() for s in (1e-2, 1e-3)]
+        assert abs(g[1] - want.item()) < abs(g[0] - want.item()) < 0.01
         return
     np.testing.assert_allclose(res.gain, want, rtol=1e-8, atol=1e-12)
     header, rows = res.tables["dc_gain"]
@@ -197,6 +210,39 @@ def test_bicycle_weave_and_capsize_speeds(installed_reports):
     assert got["divergence"].becomes == "unstable"
 
 
+def test_bicycle_report_leaves_the_structural_zero_roots_out(installed_reports):
+    """The bicycle at v = 5 m/s (eom convention): the report's modal table holds exactly
+    the four roots of Meijaard et al. (2007), Table 2 (weave pair, capsize, castor); the
+    heading and the lateral position (a Jordan block of zeros, which double precision
+    resolves only to +-1e-5) are counted apart, as many as eom_pkg's record counts
+    (``n_structural_zero_roots``).  Mode shapes, rotation centres, the animation's mode
+    selector and the sweep have one entry per such root, none at 1e-5 1/s with a
+    rotation centre 4.5e5 m away (the animation: one entry per real root and per
+    pair).  The responses last five time constants of the
+    slowest of those roots, the capsize: ``5 / 0.322866429 = 15.486 s`` (not 3500 s)."""
+    from meijaard2007 import ROOTS_V5
+
+    res, folder = installed_reports["eom_examples.bicycle_rider"]
+    assert res.point.get("v", 5.0) == 5.0
+    got = np.array([row.eigenvalue for row in res.modal.rows])
+    assert got.size == ROOTS_V5.size
+    np.testing.assert_allclose(np.sort_complex(got), np.sort_complex(ROOTS_V5), rtol=1e-8)
+    case = next(c for c in reference("bicycle_rider")["cases"] if c["x"] == 5)
+    assert res.structural_zeros == case["n_structural_zero_roots"] == 2
+    assert len(res.tables["modes"][1]) == 4
+    assert res.shapes.shapes.shape[1] == 4
+    assert len(res.centres) == res.body_modes.motions.shape[0] == 4
+    far = [ax.point for axes in res.centres for ax in axes if not ax.at_infinity]
+    assert np.abs(far).max() < 100.0  # metres, not the 4.5e5 of a zero root
+    assert res.sweep_roots.shape[1] == 4
+    page = (folder / "report.html").read_text(encoding="utf-8")
+    data = page.split("id='symeom-anim-data'")[1].split(">", 1)[1].split("</script>")[0]
+    # one per real root and per pair: castor, weave, capsize
+    assert len(json.loads(data)["modes"]) == 3
+    capsize = -ROOTS_V5[2].real
+    np.testing.assert_allclose(res.time_s[-1], 5 / capsize, rtol=1e-8)
+
+
 def test_shimmy_stable_range(installed_reports):
     """Schwab & Meijaard's swivel wheel (the example's docstring): ``s^3 + (1 + mu)(v/l)
     s^2 + wn^2 s + (v/l) wn^2``, ``mu = (ab - r^2)/(a^2 + r^2)``, ``r^2 = 0.21 l^2``.
@@ -263,7 +309,7 @@ def test_every_installed_model_has_a_whole_report(installed_reports):
         page = (folder / "report.html").read_text(encoding="utf-8")
         for anchor in ("model", "statics", "modes", "sweep", "shapes", "frequency", "time"):
             assert f"id='{anchor}'" in page, (name, anchor)
-        assert len(res.modal.rows) == len(res.compiled.states), name
+        assert len(res.modal.rows) + res.structural_zeros == len(res.compiled.states), name
         if res.equations.inputs and res.equations.outputs:
             assert {"bode.png", "time.png", "frequency_response.csv"} <= files, name
         assert res.body_modes is not None or "centres" in res.notes, name
@@ -284,3 +330,27 @@ def test_default_sweeps_of_the_examples(installed_reports):
         if res.sweep_parameter is None:
             continue
         assert (res.sweep_values[0], res.sweep_values[-1]) == (lo, hi), leaf
+
+
+def test_latex_item_names_render_as_mathml(installed_reports):
+    """EoM names items in LaTeX (the bicycle's actuator ``$m_{\\delta}$``, the yaw plane's
+    ``$\\\\delta_{\\\\text{f}}$`` with an Octave string's doubled backslashes): the item
+    table shows them as MathML, by LaTeX's rules (a subscript takes one token or a
+    group; Greek letters by name; ``\\text`` upright), never as ``$...$`` source."""
+    from symeom.studies.latex_names import name_markup
+
+    math = "<math xmlns='http://www.w3.org/1998/Math/MathML'>{}</math>".format
+    assert name_markup("$m_{\\delta}$") == math("<msub><mi>m</mi><mrow><mi>δ</mi></mrow>"
+                                                "</msub>")
+    assert name_markup("$\\\\delta_{\\\\text{f}}$") == math(
+        "<msub><mi>δ</mi><mrow><mtext>f</mtext></mrow></msub>")
+    assert name_markup("$z_20$") == math("<msub><mi>z</mi><mn>2</mn></msub><mn>0</mn>")
+    assert name_markup("$z_2-z_0$") == math("<msub><mi>z</mi><mn>2</mn></msub><mo>-</mo>"
+                                            "<msub><mi>z</mi><mn>0</mn></msub>")
+    assert name_markup("a <b>") == "a &lt;b&gt;"
+    assert name_markup("cost $5") == "cost $5"  # one dollar sign: text
+    page = (installed_reports["eom_examples.bicycle_rider"][1] / "report.html").read_text(
+        encoding="utf-8")
+    items = page.split("Items (items.csv)")[1].split("</table>")[0]
+    assert "$" not in items
+    assert "<td>" + name_markup("$m_{\\delta}$") + "</td>" in items

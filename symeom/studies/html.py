@@ -28,6 +28,7 @@ from ..symbolic.equations import decimal
 __all__ = [
     "MATH_FONT",
     "HtmlReport",
+    "Markup",
     "figure_png",
     "fmt",
     "font_face_css",
@@ -87,11 +88,19 @@ def fmt(x: Any, digits: int = 4) -> str:
     return f"{x:.{digits}g}"
 
 
+class Markup(str):
+    """A table cell that is HTML already (inline MathML of a name): not escaped."""
+
+
 def html_table(header: Sequence[str], rows: Sequence[Sequence[Any]], caption: str = "",
                digits: int = 4) -> str:
-    """An HTML table; cells are formatted with :func:`fmt` and escaped."""
+    """An HTML table; cells are formatted with :func:`fmt` and escaped (but
+    :class:`Markup` cells)."""
     head = "".join(f"<th>{html.escape(str(h))}</th>" for h in header)
+
     def cell(c: Any) -> str:
+        if isinstance(c, Markup):
+            return f"<td>{c}</td>"
         num = isinstance(c, (int, float, complex, np.number)) and not isinstance(c, bool)
         return f"<td{' class=num' if num else ''}>{html.escape(fmt(c, digits))}</td>"
 
