@@ -146,12 +146,16 @@ def nonzero_modes(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
     ([(-2+0j)], 2, True)
     """
     a = np.asarray(A, dtype=float)
-    T, _, _, A_R, z = _split(a)
     roots = nonzero_roots(a)
+    try:
+        T, _, _, A_R, z = _split(a)
+        lam, W = np.linalg.eig(A_R)
+        V = T[:, z:] @ W
+    except ModelError:  # a root as small as the zeros: the vectors of A itself, paired
+        z = a.shape[0] - roots.size
+        lam, V = np.linalg.eig(a)
     if roots.size == 0:
         return roots, np.zeros((a.shape[0], 0), complex), z
-    lam, W = np.linalg.eig(A_R)
-    V = T[:, z:] @ W
     V = V / np.linalg.norm(V, axis=0)[None, :]
     rows, cols = linear_sum_assignment(np.abs(roots[:, None] - lam[None, :]))
     return roots, V[:, cols[np.argsort(rows)]], z
