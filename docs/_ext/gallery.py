@@ -4,7 +4,10 @@ For every name of :func:`symeom.catalog.model_names` this writes ``gallery/<name
 the model module's docstring, its parameters, the item table, a drawing of the items'
 geometry, the equations (in closed form in the model's argument when they are small), the
 modal table at the defaults, a root locus over the model's ``ARGUMENT`` (or its default
-symbol) and a Bode plot of the first input to the first output.  Figures are PNG at a
+symbol) and a Bode plot of the first input to the first output.  The numbers and the
+drawing come from the functions of ``symeom report`` (:mod:`symeom.studies.model_report`):
+its item table and axonometric drawing, its modal table without the structural zero roots,
+its tracked, deflated roots over the argument and its frequency grid.  Figures are PNG at a
 modest resolution; a page is written again only when its model's sources or symeom
 changed (the key is :func:`symeom.cache.source_hash` and the symeom version), and the
 equations come from symeom's equation cache, so a second build takes seconds.
@@ -41,95 +44,6 @@ LIGHT = {"eom_samples.full_car_a_arm_pushrod", "eom_samples.quarter_car_a_arm_pu
 WORKERS = 2
 #: Points of the root locus.
 LOCUS_POINTS = 41
-
-
-def _float(x: Any) -> float | None:
-    try:
-        return float(sp.N(x))
-    except (TypeError, ValueError):
-        return None
-
-
-def _vectors(value: Any) -> list[tuple[float, float, float]]:
-    """3-vectors held by an item field: a point, or a tuple of points."""
-    if isinstance(value, sp.MatrixBase):
-        value = tuple(value) if len(value) == 3 else [tuple(value.col(k))
-                                                       for k in range(value.cols)]
-    if isinstance(value, (tuple, list)) and len(value) == 3 and not any(
-            isinstance(v, (tuple, list)) for v in value):
-        xyz = [_float(v) for v in value]
-        return [tuple(xyz)] if None not in xyz else []
-    if isinstance(value, (tuple, list)):
-        return [p for v in value for p in _vectors(v)]
-    return []
-
-
-def item_points(item: Any) -> list[tuple[float, float, float]]:
-    """The attachment points of an item (its location fields), global [m]."""
-    out = []
-    for name in ("location", "locations", "points", "point", "corners", "nodes"):
-        if hasattr(item, name):
-            out += _vectors(getattr(item, name))
-    return out
-
-
-def item_bodies(item: Any) -> list[str]:
-    bodies = getattr(item, "bodies", None) or (getattr(item, "body", None),)
-    if isinstance(bodies, str):
-        bodies = (bodies,)
-    return [str(getattr(b, "name", b)) for b in bodies if b is not None]
-
-
-def draw_items(system: Any):
-    """A drawing of the model from its items: bodies as dots, connections as lines.
-
-    The view is the plane of the two coordinates the points spread over most (side view
-    x-z for a vehicle in pitch, plan view x-y for a yaw-plane model).
-    """
-    from matplotlib.figure import Figure
-
-    pts = {it.name: item_points(it) for it in system.items}
-    centres = {it.name: pts[it.name][0] for it in system.items
-               if type(it).__name__ == "Body" and pts[it.name]}
-    allp = np.array([p for ps in pts.values() for p in ps] or [(0.0, 0.0, 0.0)])
-    spread = np.ptp(allp, axis=0)
-    i, j = sorted(np.argsort(spread)[-2:])
-    axes = "xyz"
-    fig = Figure(figsize=(7.2, 3.6))
-    ax = fig.add_axes((0.09, 0.14, 0.7, 0.76))
-    colours = {"Body": "k", "Spring": "tab:green", "Link": "tab:red", "RigidPoint": "tab:blue",
-               "NhPoint": "tab:purple", "FlexPoint": "tab:olive", "Beam": "tab:brown",
-               "Wing": "tab:cyan", "Actuator": "tab:orange", "Sensor": "tab:gray"}
-    seen = set()
-    for it in system.items:
-        kind = type(it).__name__
-        ps = pts[it.name]
-        if not ps:
-            continue
-        c = colours.get(kind, "tab:pink")
-        label = kind if kind not in seen else None
-        seen.add(kind)
-        xy = np.array([(p[i], p[j]) for p in ps])
-        if kind == "Body":
-            ax.plot(xy[:1, 0], xy[:1, 1], "o", color=c, ms=9, label=label, zorder=3)
-            ax.annotate(it.name, xy[0], fontsize=7, xytext=(4, 4), textcoords="offset points")
-        elif len(xy) >= 2:
-            ax.plot(xy[:, 0], xy[:, 1], "-", color=c, lw=1.5, label=label, marker=".")
-        else:
-            # one attachment point: a line to the centre of each body it acts on
-            for b in item_bodies(it):
-                if b in centres:
-                    ax.plot([xy[0, 0], centres[b][i]], [xy[0, 1], centres[b][j]], "-",
-                            color=c, lw=0.8, alpha=0.6)
-            ax.plot(xy[:, 0], xy[:, 1], "x", color=c, ms=7, label=label)
-    ax.set_xlabel(f"{axes[i]} [m]")
-    ax.set_ylabel(f"{axes[j]} [m]")
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.grid(alpha=0.3)
-    if seen:
-        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    ax.set_title(f"{system.name}: items in the {axes[i]}-{axes[j]} plane", fontsize=9)
-    return fig
 
 
 def _rst(doc: str) -> str:
@@ -169,7 +83,8 @@ def _figure(fig: Any, path: Path) -> None:
 
 
 def response_figure(name: str, arg: str | None, panels: list) -> Any:
-    """One figure: the root locus (eigenvalues over the argument) and/or the Bode plot.
+    """One figure: the root locus (the report's tracked roots over the argument, structural
+    zero roots left out) and/or the Bode plot.
 
     Fixed margins, no layout engine and no minor ticks: the gallery draws ~50 of these.
     """
@@ -185,7 +100,7 @@ def response_figure(name: str, arg: str | None, panels: list) -> Any:
             ax = fig.add_subplot(gs[:, k])
             s = data
             ax.scatter(s.real.ravel(), s.imag.ravel() / (2 * np.pi), s=5,
-                       c=np.repeat(values, s.shape[-1]), cmap="viridis")
+                       c=np.repeat(values, s.shape[-1]), cmap="viridis", plotnonfinite=False)
             ax.axvline(0.0, color="k", lw=0.6)
             ax.set_xlabel("real part [1/s]")
             ax.set_ylabel("imaginary part [Hz]")
@@ -215,10 +130,15 @@ def model_page(name: str, images: Path) -> tuple[str, dict]:
     import matplotlib
 
     matplotlib.use("Agg")
-    from symeom import catalog, modal_table
+    from symeom import catalog
     from symeom.analysis import frequency_response
+    from symeom.analysis.crossings import tracked_roots
     from symeom.errors import ModelError
+    from symeom.parameters import item_symbols, to_sympy
     from symeom.studies.html import readable
+    from symeom.studies.model_report.compute import frequency_grid, modes_at
+    from symeom.studies.model_report.drawing import draw_model, isometric_figure
+    from symeom.studies.model_report.tables import item_rows
 
     t0 = time.perf_counter()
     timing: dict[str, float] = {}
@@ -246,9 +166,13 @@ def model_page(name: str, images: Path) -> tuple[str, dict]:
             system = catalog.build(name, symbolic=symbolic)
     lines += ["## Items", ""]
     lines.append(_table(["item", "type", "bodies"],
-                        [[it.name, type(it).__name__, ", ".join(item_bodies(it)) or "-"]
-                         for it in system.items]))
-    _figure(draw_items(system), images / f"{stem}-items.png")
+                        [[item, kind, bodies or "-"] for kind, item, bodies, _ in
+                         item_rows(system)]))
+    defaults = {p.name: p.default for p in params}
+    subs = {s: to_sympy(defaults[s.name]) for s in item_symbols(system.items)
+            if s.name in defaults}
+    _figure(isometric_figure(draw_model(system, subs), f"{system.name}: the items"),
+            images / f"{stem}-items.png")
     lines += [f"![the items of {name}](_images/{stem}-items.png)", ""]
 
     if name in LIGHT:
@@ -287,16 +211,16 @@ def model_page(name: str, images: Path) -> tuple[str, dict]:
     timing["equations"] = time.perf_counter() - t0
     num = eqs.compile()
     timing["compile"] = time.perf_counter() - t0
-    defaults = {p.name: p.default for p in params}
     point = {arg: defaults[arg]} if symbolic else {}
     found: dict[str, Any] = {"name": name, "description": info.description,
                              "states": None, "argument": arg if symbolic else None}
     try:
-        tab = modal_table(num, **point)
-        found["states"] = len(tab)
+        tab, zeros = modes_at(num, point)
+        found["states"] = len(num.states)
         at = f" at {arg} = {defaults[arg]:g}" if symbolic else ""
+        apart = f"; {zeros} structural zero roots counted apart" if zeros else ""
         lines += ["## Modes", "", f"Eigenvalues{at} (thesis Table B conventions; NaN for "
-                  "real roots):", "", tab.to_markdown(), ""]
+                  f"real roots{apart}):", "", tab.to_markdown(), ""]
     except Exception as exc:  # a model may have no finite eigenvalues at its defaults
         lines += ["## Modes", "", f"No modal table at the defaults: {exc}", ""]
 
@@ -304,10 +228,12 @@ def model_page(name: str, images: Path) -> tuple[str, dict]:
     panels = []
     if symbolic:
         values = locus_range(float(defaults[arg]))
-        panels.append(("locus", values, num.eigenvalues(**{arg: values})))
+        panels.append(("locus", values, tracked_roots(num, arg, values)))
     if eqs.inputs and eqs.outputs:
         try:
-            panels.append(("bode", None, frequency_response(num, **point)))
+            grid = frequency_grid(modes_at(num, point)[0], quick=True)
+            panels.append(("bode", None, frequency_response(num, frequency_hz=grid,
+                                                            **point)))
         except Exception as exc:  # e.g. a pole at the origin on the grid
             lines += [f"No Bode plot: {exc}", ""]
     timing["responses"] = time.perf_counter() - t0

@@ -19,13 +19,13 @@ from ...analysis import (
 )
 from ...analysis.body_modes import BodyModes, body_mode_motions
 from ...analysis.crossings import Crossing, stability_crossings, tracked_roots
-from ...analysis.deflation import steady_state_gain, structural_zero_count
+from ...analysis.deflation import steady_state_gain
 from ...analysis.screw import ScrewAxis, rotation_centres
 from ...errors import ModelError
 from ...parameters import to_sympy
 from .drawing import Drawing, draw_model
 
-__all__ = ["ModelReport", "compute_report"]
+__all__ = ["ModelReport", "compute_report", "frequency_grid", "modes_at"]
 
 #: most Bode curves drawn (the others are in the CSV file)
 MAX_PAIRS = 16
@@ -133,6 +133,28 @@ class ModelReport:
         return self._cache["tables"]
 
 
+def modes_at(compiled: Any, point: dict) -> tuple[Any, int]:
+    """EoM's modal table at ``point`` without the structural zero roots, and their number.
+
+    Parameters
+    ----------
+    compiled : compiled model
+    point : dict of str to float
+        Parameter values (the others at their defaults).
+
+    Returns
+    -------
+    ModalTable, int
+    """
+    table = modal_table(compiled, deflate=True, **point)
+    return table, len(compiled.states) - len(table)
+
+
+def frequency_grid(table: Any, quick: bool = False) -> np.ndarray:
+    """The report's frequency grid [Hz] around the modes of ``table`` (coarse when quick)."""
+    return default_frequency_grid_hz(table.eigenvalues, 0.02 if quick else 0.005)
+
+
 def _pairs(eqs, nf: int) -> list[tuple[int, int]]:
     ny, nu = len(eqs.outputs), len(eqs.inputs)
     allp = [(o, i) for o in range(ny) for i in range(nu)]
@@ -188,9 +210,8 @@ def compute_report(eqs, point: dict, sweep_parameter: str | None, sweep_values,
     point = {k: float(v) for k, v in point.items() if k in known}
     notes: dict[str, str] = {}
     say("modes at the reported point")
-    table = modal_table(compiled, deflate=True, **point)
+    table, zeros = modes_at(compiled, point)
     A = np.asarray(compiled.state_space(**point).A, dtype=float)
-    zeros = structural_zero_count(A)
     shapes = mode_shapes(compiled, deflate=True, **point)
 
     values = np.asarray(sweep_values, dtype=float) if sweep_parameter else np.zeros(0)
@@ -218,7 +239,7 @@ def compute_report(eqs, point: dict, sweep_parameter: str | None, sweep_values,
     t = np.zeros(0)
     imp = stp = np.zeros((len(eqs.outputs), len(eqs.inputs), 0))
     if eqs.inputs and eqs.outputs:
-        f = default_frequency_grid_hz(table.eigenvalues, 0.02 if quick else 0.005)
+        f = frequency_grid(table, quick)
         fr = frequency_response(compiled, frequency_hz=f, **point)
         pairs = _pairs(eqs, f.size)
         try:
