@@ -52,8 +52,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 6, 6), C (..., 6, 6), K (..., 6, 6), F (..., 6, 0)
-        G (..., 6, 0), R (..., 6, 6), S (..., 6, 6), Cq (..., 0, 6)
-        Cv (..., 0, 6), Ca (..., 0, 6), D (..., 0, 0)
+        G (..., 6, 0), R (..., 6, 6), S (..., 6, 6), Fq (..., 6, 0)
+        Cq (..., 0, 6), Cv (..., 0, 6), Ca (..., 0, 6), D (..., 0, 0)
     state_space():
         A (..., 12, 12), B (..., 12, 0), C (..., 0, 12), D (..., 0, 0)
     eigenvalues(): (..., 12)
@@ -117,11 +117,11 @@ PARAMETERS = (
 STATES = ('aircraft_x', 'aircraft_y', 'aircraft_z', 'aircraft_roll', 'aircraft_pitch', 'aircraft_yaw', 'aircraft_x_dot', 'aircraft_y_dot', 'aircraft_z_dot', 'aircraft_roll_dot', 'aircraft_pitch_dot', 'aircraft_yaw_dot')
 INPUTS = ()
 OUTPUTS = ()
-SHAPES = (('M', (6, 6)), ('C', (6, 6)), ('K', (6, 6)), ('F', (6, 0)), ('G', (6, 0)), ('R', (6, 6)), ('S', (6, 6)), ('Cq', (0, 6)), ('Cv', (0, 6)), ('Ca', (0, 6)), ('D', (0, 0)))
+SHAPES = (('M', (6, 6)), ('C', (6, 6)), ('K', (6, 6)), ('F', (6, 0)), ('G', (6, 0)), ('R', (6, 6)), ('S', (6, 6)), ('Fq', (6, 0)), ('Cq', (0, 6)), ('Cv', (0, 6)), ('Ca', (0, 6)), ('D', (0, 0)))
 SPEED = 'U0'
-_DEPENDS = (('M', ('m', 'Ixx', 'Iyy', 'Izz')), ('C', ('U0', 'span', 'chord', 'rho', 'CXu', 'CXw', 'CXq', 'CYv', 'CYp', 'CYr', 'CZu', 'CZw', 'CZq', 'Clv', 'Clp', 'Clr', 'Cmu', 'Cmw', 'Cmq', 'Cnv', 'Cnp', 'Cnr')), ('K', ('U0', 'm', 'span', 'chord', 'rho', 'g', 'CXw', 'CYv', 'CZw', 'Clv', 'Cmw', 'Cnv')), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('F', 'G', 'R', 'Cq', 'Cv', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0, 2)), ('F', ()), ('G', ()), ('R', ()), ('S', (0,)), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('m', 'Ixx', 'Iyy', 'Izz')), ('C', ('U0', 'span', 'chord', 'rho', 'CXu', 'CXw', 'CXq', 'CYv', 'CYp', 'CYr', 'CZu', 'CZw', 'CZq', 'Clv', 'Clp', 'Clr', 'Cmu', 'Cmw', 'Cmq', 'Cnv', 'Cnp', 'Cnr')), ('K', ('U0', 'm', 'span', 'chord', 'rho', 'g', 'CXw', 'CYv', 'CZw', 'Clv', 'Cmw', 'Cnv')), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('F', 'G', 'R', 'Fq', 'Cq', 'Cv', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0, 2)), ('F', ()), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
 
 
@@ -174,7 +174,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -188,6 +188,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -533,7 +534,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -850,13 +851,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1124,11 +1128,12 @@ def _kernel(U0, m, Ixx, Iyy, Izz, span, chord, rho, g, CXu, CXw, CXq, CYv, CYp, 
     _S[..., 3, 3] = 1
     _S[..., 4, 4] = 1
     _S[..., 5, 5] = 1
+    _Fq = np.zeros((6, 0))
     _Cq = np.zeros((0, 6))
     _Cv = np.zeros((0, 6))
     _Ca = np.zeros((0, 6))
     _D = np.zeros((0, 0))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(m, Ixx, Iyy, Izz, span, chord, rho, g, CXu, CXw, CXq, CYv, CYp, CYr, CZu, CZw, CZq, Clv, Clp, Clr, Cmu, Cmw, Cmq, Cnv, Cnp, Cnr):
@@ -1194,7 +1199,7 @@ def _speed_kernel(m, Ixx, Iyy, Izz, span, chord, rho, g, CXu, CXw, CXq, CYv, CYp
     _S_p0[..., 3, 3] = 1
     _S_p0[..., 4, 4] = 1
     _S_p0[..., 5, 5] = 1
-    return ((_M_p0,), (_C_p1,), (_K_p0, _K_p2), (), (), (), (_S_p0,), (), (), (), ())
+    return ((_M_p0,), (_C_p1,), (_K_p0, _K_p2), (), (), (), (_S_p0,), (), (), (), (), ())
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

@@ -51,8 +51,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 3, 3), C (..., 3, 3), K (..., 3, 7), F (..., 3, 2)
-        G (..., 3, 2), R (..., 7, 7), S (..., 7, 3), Cq (..., 2, 7)
-        Cv (..., 2, 3), Ca (..., 2, 3), D (..., 2, 2)
+        G (..., 3, 2), R (..., 7, 7), S (..., 7, 3), Fq (..., 7, 2)
+        Cq (..., 2, 7), Cv (..., 2, 3), Ca (..., 2, 3), D (..., 2, 2)
     state_space():
         A (..., 10, 10), B (..., 10, 2), C (..., 2, 10), D (..., 2, 2)
     eigenvalues(): (..., 10)
@@ -115,11 +115,11 @@ PARAMETERS = (
 STATES = ('rear_frame_roll', 'steer', 'rear_frame_yaw', 'rear_frame_y', 'rear_frame_x', 'rear_wheel_pitch', 'front_wheel_pitch', 'rear_frame_roll_dot', 'steer_dot', 'rear_wheel_pitch_dot')
 INPUTS = ('steer_torque', 'lean_torque')
 OUTPUTS = ('lean', 'steer')
-SHAPES = (('M', (3, 3)), ('C', (3, 3)), ('K', (3, 7)), ('F', (3, 2)), ('G', (3, 2)), ('R', (7, 7)), ('S', (7, 3)), ('Cq', (2, 7)), ('Cv', (2, 3)), ('Ca', (2, 3)), ('D', (2, 2)))
+SHAPES = (('M', (3, 3)), ('C', (3, 3)), ('K', (3, 7)), ('F', (3, 2)), ('G', (3, 2)), ('R', (7, 7)), ('S', (7, 3)), ('Fq', (7, 2)), ('Cq', (2, 7)), ('Cv', (2, 3)), ('Ca', (2, 3)), ('D', (2, 2)))
 SPEED = 'v'
-_DEPENDS = (('M', ('w', 'c', 'lam', 'rR', 'mR', 'IRxx', 'IRyy', 'xB', 'zB', 'mB', 'IBxx', 'IBzz', 'IBxz', 'xH', 'zH', 'mH', 'IHxx', 'IHzz', 'IHxz', 'rF', 'mF', 'IFxx', 'IFyy')), ('C', ('v', 'w', 'c', 'lam', 'rR', 'mR', 'IRxx', 'IRyy', 'xB', 'zB', 'mB', 'IBzz', 'IBxz', 'xH', 'zH', 'mH', 'IHzz', 'IHxz', 'rF', 'mF', 'IFxx', 'IFyy')), ('K', ('v', 'g', 'w', 'c', 'lam', 'rR', 'mR', 'IRyy', 'xB', 'zB', 'mB', 'xH', 'zH', 'mH', 'rF', 'mF', 'IFyy')), ('F', ()), ('G', ()), ('R', ('v', 'w', 'lam', 'xB')), ('S', ('w', 'c', 'lam', 'rR', 'xB', 'zB', 'rF')), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'Cv', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', (1,)), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('w', 'c', 'lam', 'rR', 'mR', 'IRxx', 'IRyy', 'xB', 'zB', 'mB', 'IBxx', 'IBzz', 'IBxz', 'xH', 'zH', 'mH', 'IHxx', 'IHzz', 'IHxz', 'rF', 'mF', 'IFxx', 'IFyy')), ('C', ('v', 'w', 'c', 'lam', 'rR', 'mR', 'IRxx', 'IRyy', 'xB', 'zB', 'mB', 'IBzz', 'IBxz', 'xH', 'zH', 'mH', 'IHzz', 'IHxz', 'rF', 'mF', 'IFxx', 'IFyy')), ('K', ('v', 'g', 'w', 'c', 'lam', 'rR', 'mR', 'IRyy', 'xB', 'zB', 'mB', 'xH', 'zH', 'mH', 'rF', 'mF', 'IFyy')), ('F', ()), ('G', ()), ('R', ('v', 'w', 'lam', 'xB')), ('S', ('w', 'c', 'lam', 'rR', 'xB', 'zB', 'rF')), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'Fq', 'Cv', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', (1,)), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
 
 
@@ -172,7 +172,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -186,6 +186,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -531,7 +532,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -848,13 +849,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1204,13 +1208,14 @@ def _kernel(v, g, w, c, lam, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, I
     _S[..., 4, 2] = rR
     _S[..., 5, 2] = 1
     _S[..., 6, 2] = rR/rF
+    _Fq = np.zeros((7, 2))
     _Cq = np.zeros((2, 7))
     _Cq[..., 0, 0] = 1
     _Cq[..., 1, 1] = 1
     _Cv = np.zeros((2, 3))
     _Ca = np.zeros((2, 3))
     _D = np.zeros((2, 2))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(g, w, c, lam, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH, mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy):
@@ -1357,7 +1362,7 @@ def _speed_kernel(g, w, c, lam, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz
     _Cq_p0 = np.zeros((2, 7))
     _Cq_p0[..., 0, 0] = 1
     _Cq_p0[..., 1, 1] = 1
-    return ((_M_p0,), (_C_p1,), (_K_p0, _K_p2), (_F_p0,), (), (_R_p1,), (_S_p0,), (_Cq_p0,), (), (), ())
+    return ((_M_p0,), (_C_p1,), (_K_p0, _K_p2), (_F_p0,), (), (_R_p1,), (_S_p0,), (), (_Cq_p0,), (), (), ())
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

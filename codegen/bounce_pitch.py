@@ -31,8 +31,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 2, 2), C (..., 2, 2), K (..., 2, 2), F (..., 2, 2)
-        G (..., 2, 2), R (..., 2, 2), S (..., 2, 2), Cq (..., 2, 2)
-        Cv (..., 2, 2), Ca (..., 2, 2), D (..., 2, 2)
+        G (..., 2, 2), R (..., 2, 2), S (..., 2, 2), Fq (..., 2, 2)
+        Cq (..., 2, 2), Cv (..., 2, 2), Ca (..., 2, 2), D (..., 2, 2)
     state_space():
         A (..., 4, 4), B (..., 4, 2), C (..., 2, 4), D (..., 2, 2)
     eigenvalues(): (..., 4)
@@ -78,11 +78,11 @@ PARAMETERS = (
 STATES = ('chassis_z', 'chassis_pitch', 'chassis_z_dot', 'chassis_pitch_dot')
 INPUTS = ('u_f', 'u_r')
 OUTPUTS = ('bounce', 'pitch')
-SHAPES = (('M', (2, 2)), ('C', (2, 2)), ('K', (2, 2)), ('F', (2, 2)), ('G', (2, 2)), ('R', (2, 2)), ('S', (2, 2)), ('Cq', (2, 2)), ('Cv', (2, 2)), ('Ca', (2, 2)), ('D', (2, 2)))
+SHAPES = (('M', (2, 2)), ('C', (2, 2)), ('K', (2, 2)), ('F', (2, 2)), ('G', (2, 2)), ('R', (2, 2)), ('S', (2, 2)), ('Fq', (2, 2)), ('Cq', (2, 2)), ('Cv', (2, 2)), ('Ca', (2, 2)), ('D', (2, 2)))
 SPEED = 'u'
-_DEPENDS = (('M', ('m', 'I')), ('C', ('a', 'b', 'cf', 'cr')), ('K', ('u', 'a', 'b', 'kf', 'kr', 'cf', 'cr')), ('F', ('a', 'b', 'kf', 'kr')), ('G', ('a', 'b', 'cf', 'cr')), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('R', 'Cv', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (0,)), ('K', (0, 1)), ('F', (0,)), ('G', (0,)), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('m', 'I')), ('C', ('a', 'b', 'cf', 'cr')), ('K', ('u', 'a', 'b', 'kf', 'kr', 'cf', 'cr')), ('F', ('a', 'b', 'kf', 'kr')), ('G', ('a', 'b', 'cf', 'cr')), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('R', 'Fq', 'Cv', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (0,)), ('K', (0, 1)), ('F', (0,)), ('G', (0,)), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
 
 
@@ -135,7 +135,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -149,6 +149,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -494,7 +495,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -811,13 +812,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1057,13 +1061,14 @@ def _kernel(u, a, b, m, I, kf, kr, cf, cr, g):
     _S = np.zeros((2, 2))
     _S[..., 0, 0] = 1
     _S[..., 1, 1] = 1
+    _Fq = np.zeros((2, 2))
     _Cq = np.zeros((2, 2))
     _Cq[..., 0, 0] = 1
     _Cq[..., 1, 1] = 1
     _Cv = np.zeros((2, 2))
     _Ca = np.zeros((2, 2))
     _D = np.zeros((2, 2))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(a, b, m, I, kf, kr, cf, cr, g):
@@ -1107,7 +1112,7 @@ def _speed_kernel(a, b, m, I, kf, kr, cf, cr, g):
     _Cq_p0 = np.zeros((2, 2))
     _Cq_p0[..., 0, 0] = 1
     _Cq_p0[..., 1, 1] = 1
-    return ((_M_p0,), (_C_p0,), (_K_p0, _K_p1), (_F_p0,), (_G_p0,), (), (_S_p0,), (_Cq_p0,), (), (), ())
+    return ((_M_p0,), (_C_p0,), (_K_p0, _K_p1), (_F_p0,), (_G_p0,), (), (_S_p0,), (), (_Cq_p0,), (), (), ())
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

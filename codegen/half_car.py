@@ -37,8 +37,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 4, 4), C (..., 4, 4), K (..., 4, 4), F (..., 4, 2)
-        G (..., 4, 2), R (..., 4, 4), S (..., 4, 4), Cq (..., 2, 4)
-        Cv (..., 2, 4), Ca (..., 2, 4), D (..., 2, 2)
+        G (..., 4, 2), R (..., 4, 4), S (..., 4, 4), Fq (..., 4, 2)
+        Cq (..., 2, 4), Cv (..., 2, 4), Ca (..., 2, 4), D (..., 2, 2)
     state_space():
         A (..., 8, 8), B (..., 8, 2), C (..., 2, 8), D (..., 2, 2)
     eigenvalues(): (..., 8)
@@ -83,10 +83,10 @@ PARAMETERS = (
 STATES = ('chassis_z', 'chassis_pitch', 'front_unsprung_z', 'rear_unsprung_z', 'chassis_z_dot', 'chassis_pitch_dot', 'front_unsprung_z_dot', 'rear_unsprung_z_dot')
 INPUTS = ('front_bump', 'rear_bump')
 OUTPUTS = ('bounce', 'pitch')
-SHAPES = (('M', (4, 4)), ('C', (4, 4)), ('K', (4, 4)), ('F', (4, 2)), ('G', (4, 2)), ('R', (4, 4)), ('S', (4, 4)), ('Cq', (2, 4)), ('Cv', (2, 4)), ('Ca', (2, 4)), ('D', (2, 2)))
+SHAPES = (('M', (4, 4)), ('C', (4, 4)), ('K', (4, 4)), ('F', (4, 2)), ('G', (4, 2)), ('R', (4, 4)), ('S', (4, 4)), ('Fq', (4, 2)), ('Cq', (2, 4)), ('Cv', (2, 4)), ('Ca', (2, 4)), ('D', (2, 2)))
 SPEED = None
-_DEPENDS = (('M', ('m', 'I', 'muf', 'mur')), ('C', ('a', 'b', 'cf', 'cr')), ('K', ('a', 'b', 'kf', 'kr', 'kt')), ('F', ('kt',)), ('G', ()), ('R', ()), ('S', ()), ('Cq', ('a', 'b')), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'R', 'Cv', 'Ca', 'D')
+_DEPENDS = (('M', ('m', 'I', 'muf', 'mur')), ('C', ('a', 'b', 'cf', 'cr')), ('K', ('a', 'b', 'kf', 'kr', 'kt')), ('F', ('kt',)), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ('a', 'b')), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'R', 'Fq', 'Cv', 'Ca', 'D')
 _SPEED_POWERS = None
 _UNUSED = ()
 
@@ -140,7 +140,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -154,6 +154,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -499,7 +500,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -816,13 +817,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1084,13 +1088,14 @@ def _kernel(u, a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g):
     _S[..., 1, 1] = 1
     _S[..., 2, 2] = 1
     _S[..., 3, 3] = 1
+    _Fq = np.zeros((4, 2))
     _Cq = np.zeros(_bshape(a, b) + (2, 4))
     _Cq[..., 0, 0] = 1
     _Cq[..., 1, 1] = -a - b
     _Cv = np.zeros((2, 4))
     _Ca = np.zeros((2, 4))
     _D = np.zeros((2, 2))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 _speed_kernel = None

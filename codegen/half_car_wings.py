@@ -48,8 +48,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 4, 4), C (..., 4, 4), K (..., 4, 4), F (..., 4, 2)
-        G (..., 4, 2), R (..., 4, 4), S (..., 4, 4), Cq (..., 6, 4)
-        Cv (..., 6, 4), Ca (..., 6, 4), D (..., 6, 2)
+        G (..., 4, 2), R (..., 4, 4), S (..., 4, 4), Fq (..., 4, 2)
+        Cq (..., 6, 4), Cv (..., 6, 4), Ca (..., 6, 4), D (..., 6, 2)
     state_space():
         A (..., 8, 8), B (..., 8, 2), C (..., 6, 8), D (..., 6, 2)
     eigenvalues(): (..., 8)
@@ -108,11 +108,11 @@ PARAMETERS = (
 STATES = ('chassis_z', 'chassis_pitch', 'front_unsprung_z', 'rear_unsprung_z', 'chassis_z_dot', 'chassis_pitch_dot', 'front_unsprung_z_dot', 'rear_unsprung_z_dot')
 INPUTS = ('front_bump', 'rear_bump')
 OUTPUTS = ('bounce', 'pitch', 'front_wing_angle', 'front_angle_of_attack', 'rear_wing_angle', 'rear_angle_of_attack')
-SHAPES = (('M', (4, 4)), ('C', (4, 4)), ('K', (4, 4)), ('F', (4, 2)), ('G', (4, 2)), ('R', (4, 4)), ('S', (4, 4)), ('Cq', (6, 4)), ('Cv', (6, 4)), ('Ca', (6, 4)), ('D', (6, 2)))
+SHAPES = (('M', (4, 4)), ('C', (4, 4)), ('K', (4, 4)), ('F', (4, 2)), ('G', (4, 2)), ('R', (4, 4)), ('S', (4, 4)), ('Fq', (4, 2)), ('Cq', (6, 4)), ('Cv', (6, 4)), ('Ca', (6, 4)), ('D', (6, 2)))
 SPEED = 'u'
-_DEPENDS = (('M', ('a', 'b', 'm', 'I', 'muf', 'mur', 'mbc', 'hoff', 'voff_f', 'voff_r', 'mw', 'Iw')), ('C', ('u', 'a', 'b', 'cf', 'cr', 'span', 'chord', 'alpha0', 'rho')), ('K', ('u', 'a', 'b', 'kf', 'kr', 'kt', 'hoff', 'voff_f', 'voff_r', 'span', 'chord', 'alpha0', 'rho')), ('F', ('kt',)), ('G', ()), ('R', ()), ('S', ()), ('Cq', ('a', 'b', 'hoff', 'voff_f', 'voff_r')), ('Cv', ('u', 'a', 'b')), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'R', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (0, 1)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', (-1,)), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('a', 'b', 'm', 'I', 'muf', 'mur', 'mbc', 'hoff', 'voff_f', 'voff_r', 'mw', 'Iw')), ('C', ('u', 'a', 'b', 'cf', 'cr', 'span', 'chord', 'alpha0', 'rho')), ('K', ('u', 'a', 'b', 'kf', 'kr', 'kt', 'hoff', 'voff_f', 'voff_r', 'span', 'chord', 'alpha0', 'rho')), ('F', ('kt',)), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ('a', 'b', 'hoff', 'voff_f', 'voff_r')), ('Cv', ('u', 'a', 'b')), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'R', 'Fq', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (0, 1)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', (-1,)), ('Ca', ()), ('D', ()))
 _UNUSED = ()
 
 
@@ -165,7 +165,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -179,6 +179,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -524,7 +525,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -841,13 +842,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1302,6 +1306,7 @@ def _kernel(u, a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g, mbc, hoff, voff_f, v
     _S[..., 1, 1] = 1
     _S[..., 2, 2] = 1
     _S[..., 3, 3] = 1
+    _Fq = np.zeros((4, 2))
     _Cq = np.zeros(_bshape(a, b, hoff, voff_f, voff_r) + (6, 4))
     _Cq[..., 0, 0] = 1
     _Cq[..., 1, 1] = -a - b
@@ -1320,7 +1325,7 @@ def _kernel(u, a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g, mbc, hoff, voff_f, v
     _Cv[..., 5, 1] = _x194*(-180*b - 54)
     _Ca = np.zeros((6, 4))
     _D = np.zeros((6, 2))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g, mbc, hoff, voff_f, voff_r, mw, Iw, span, chord, alpha0, rho):
@@ -1564,7 +1569,7 @@ def _speed_kernel(a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g, mbc, hoff, voff_f
     _Cv_m1[..., 3, 1] = _x151*(180*a + 72)
     _Cv_m1[..., 5, 0] = _x153
     _Cv_m1[..., 5, 1] = _x151*(-180*b - 54)
-    return ((_M_p0,), (_C_p0, _C_p1), (_K_p0, _K_p2), (_F_p0,), (), (), (_S_p0,), (_Cq_p0,), (_Cv_m1,), (), ())
+    return ((_M_p0,), (_C_p0, _C_p1), (_K_p0, _K_p2), (_F_p0,), (), (), (_S_p0,), (), (_Cq_p0,), (_Cv_m1,), (), ())
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

@@ -27,8 +27,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 2, 2), C (..., 2, 2), K (..., 2, 2), F (..., 2, 1)
-        G (..., 2, 1), R (..., 2, 2), S (..., 2, 2), Cq (..., 3, 2)
-        Cv (..., 3, 2), Ca (..., 3, 2), D (..., 3, 1)
+        G (..., 2, 1), R (..., 2, 2), S (..., 2, 2), Fq (..., 2, 1)
+        Cq (..., 3, 2), Cv (..., 3, 2), Ca (..., 3, 2), D (..., 3, 1)
     state_space():
         A (..., 4, 4), B (..., 4, 1), C (..., 3, 4), D (..., 3, 1)
     eigenvalues(): (..., 4)
@@ -66,10 +66,10 @@ PARAMETERS = (
 STATES = ('sprung_z', 'unsprung_z', 'sprung_z_dot', 'unsprung_z_dot')
 INPUTS = ('road',)
 OUTPUTS = ('sprung_z', 'suspension_travel', 'tyre_deflection')
-SHAPES = (('M', (2, 2)), ('C', (2, 2)), ('K', (2, 2)), ('F', (2, 1)), ('G', (2, 1)), ('R', (2, 2)), ('S', (2, 2)), ('Cq', (3, 2)), ('Cv', (3, 2)), ('Ca', (3, 2)), ('D', (3, 1)))
+SHAPES = (('M', (2, 2)), ('C', (2, 2)), ('K', (2, 2)), ('F', (2, 1)), ('G', (2, 1)), ('R', (2, 2)), ('S', (2, 2)), ('Fq', (2, 1)), ('Cq', (3, 2)), ('Cv', (3, 2)), ('Ca', (3, 2)), ('D', (3, 1)))
 SPEED = None
-_DEPENDS = (('M', ('ms', 'mu')), ('C', ('cs',)), ('K', ('ks', 'kt')), ('F', ('kt',)), ('G', ()), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'R', 'Cv', 'Ca')
+_DEPENDS = (('M', ('ms', 'mu')), ('C', ('cs',)), ('K', ('ks', 'kt')), ('F', ('kt',)), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'R', 'Fq', 'Cv', 'Ca')
 _SPEED_POWERS = None
 _UNUSED = ()
 
@@ -123,7 +123,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -137,6 +137,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -482,7 +483,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -799,13 +800,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1032,6 +1036,7 @@ def _kernel(ms, mu, ks, cs, kt, g):
     _S = np.zeros((2, 2))
     _S[..., 0, 0] = 1
     _S[..., 1, 1] = 1
+    _Fq = np.zeros((2, 1))
     _Cq = np.zeros((3, 2))
     _Cq[..., 0, 0] = 1
     _Cq[..., 1, 0] = 1
@@ -1041,7 +1046,7 @@ def _kernel(ms, mu, ks, cs, kt, g):
     _Ca = np.zeros((3, 2))
     _D = np.zeros((3, 1))
     _D[..., 2, 0] = -1
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 _speed_kernel = None

@@ -30,8 +30,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 1, 1), C (..., 1, 1), K (..., 1, 2), F (..., 1, 1)
-        G (..., 1, 1), R (..., 2, 2), S (..., 2, 1), Cq (..., 2, 2)
-        Cv (..., 2, 1), Ca (..., 2, 1), D (..., 2, 1)
+        G (..., 1, 1), R (..., 2, 2), S (..., 2, 1), Fq (..., 2, 1)
+        Cq (..., 2, 2), Cv (..., 2, 1), Ca (..., 2, 1), D (..., 2, 1)
     state_space():
         A (..., 3, 3), B (..., 3, 1), C (..., 2, 3), D (..., 2, 1)
     eigenvalues(): (..., 3)
@@ -76,11 +76,11 @@ PARAMETERS = (
 STATES = ('chassis_y', 'chassis_yaw', 'chassis_y_dot')
 INPUTS = ('applied_force',)
 OUTPUTS = ('spring_force', 'mass_motion')
-SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 2)), ('F', (1, 1)), ('G', (1, 1)), ('R', (2, 2)), ('S', (2, 1)), ('Cq', (2, 2)), ('Cv', (2, 1)), ('Ca', (2, 1)), ('D', (2, 1)))
+SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 2)), ('F', (1, 1)), ('G', (1, 1)), ('R', (2, 2)), ('S', (2, 1)), ('Fq', (2, 1)), ('Cq', (2, 2)), ('Cv', (2, 1)), ('Ca', (2, 1)), ('D', (2, 1)))
 SPEED = 'u'
-_DEPENDS = (('M', ('m', 'I', 'a')), ('C', ('u', 'I', 'a')), ('K', ('u', 'I', 'k', 'l', 'a')), ('F', ()), ('G', ()), ('R', ('u', 'a')), ('S', ('a',)), ('Cq', ('k', 'l', 'a')), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'Cv', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', (1,)), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('m', 'I', 'a')), ('C', ('u', 'I', 'a')), ('K', ('u', 'I', 'k', 'l', 'a')), ('F', ()), ('G', ()), ('R', ('u', 'a')), ('S', ('a',)), ('Fq', ()), ('Cq', ('k', 'l', 'a')), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'Fq', 'Cv', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', (1,)), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
 
 
@@ -133,7 +133,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -147,6 +147,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -492,7 +493,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -809,13 +810,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1040,6 +1044,7 @@ def _kernel(u, m, I, k, l, a, fin_span, fin_chord, rho):
     _S = np.zeros(_bshape(a) + (2, 1))
     _S[..., 0, 0] = 1
     _S[..., 1, 0] = _x3
+    _Fq = np.zeros((2, 1))
     _Cq = np.zeros(_bshape(k, l, a) + (2, 2))
     _Cq[..., 0, 0] = -k
     _Cq[..., 0, 1] = -_x4 + a*k
@@ -1047,7 +1052,7 @@ def _kernel(u, m, I, k, l, a, fin_span, fin_chord, rho):
     _Cv = np.zeros((2, 1))
     _Ca = np.zeros((2, 1))
     _D = np.zeros((2, 1))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(m, I, k, l, a, fin_span, fin_chord, rho):
@@ -1078,7 +1083,7 @@ def _speed_kernel(m, I, k, l, a, fin_span, fin_chord, rho):
     _Cq_p0[..., 0, 0] = -k
     _Cq_p0[..., 0, 1] = -_x5 + a*k
     _Cq_p0[..., 1, 0] = -1
-    return ((_M_p0,), (_C_p1,), (_K_p0, _K_p2), (_F_p0,), (), (_R_p1,), (_S_p0,), (_Cq_p0,), (), (), ())
+    return ((_M_p0,), (_C_p1,), (_K_p0, _K_p2), (_F_p0,), (), (_R_p1,), (_S_p0,), (), (_Cq_p0,), (), (), ())
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

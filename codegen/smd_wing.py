@@ -29,8 +29,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 1, 1), C (..., 1, 1), K (..., 1, 1), F (..., 1, 1)
-        G (..., 1, 1), R (..., 1, 1), S (..., 1, 1), Cq (..., 1, 1)
-        Cv (..., 1, 1), Ca (..., 1, 1), D (..., 1, 1)
+        G (..., 1, 1), R (..., 1, 1), S (..., 1, 1), Fq (..., 1, 1)
+        Cq (..., 1, 1), Cv (..., 1, 1), Ca (..., 1, 1), D (..., 1, 1)
     state_space():
         A (..., 2, 2), B (..., 2, 1), C (..., 1, 2), D (..., 1, 1)
     eigenvalues(): (..., 2)
@@ -74,11 +74,11 @@ PARAMETERS = (
 STATES = ('block_z', 'block_z_dot')
 INPUTS = ('f',)
 OUTPUTS = ('z',)
-SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 1)), ('F', (1, 1)), ('G', (1, 1)), ('R', (1, 1)), ('S', (1, 1)), ('Cq', (1, 1)), ('Cv', (1, 1)), ('Ca', (1, 1)), ('D', (1, 1)))
+SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 1)), ('F', (1, 1)), ('G', (1, 1)), ('R', (1, 1)), ('S', (1, 1)), ('Fq', (1, 1)), ('Cq', (1, 1)), ('Cv', (1, 1)), ('Ca', (1, 1)), ('D', (1, 1)))
 SPEED = 'V'
-_DEPENDS = (('M', ('m',)), ('C', ('V', 'span', 'chord', 'alpha0', 'rho')), ('K', ('k',)), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'R', 'Cv', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('m',)), ('C', ('V', 'span', 'chord', 'alpha0', 'rho')), ('K', ('k',)), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'R', 'Fq', 'Cv', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
 
 
@@ -131,7 +131,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -145,6 +145,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -490,7 +491,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -807,13 +808,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1034,12 +1038,13 @@ def _kernel(V, m, k, span, chord, alpha0, rho, g):
     _R = np.zeros((1, 1))
     _S = np.zeros((1, 1))
     _S[..., 0, 0] = 1
+    _Fq = np.zeros((1, 1))
     _Cq = np.zeros((1, 1))
     _Cq[..., 0, 0] = 1
     _Cv = np.zeros((1, 1))
     _Ca = np.zeros((1, 1))
     _D = np.zeros((1, 1))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(m, k, span, chord, alpha0, rho, g):
@@ -1060,7 +1065,7 @@ def _speed_kernel(m, k, span, chord, alpha0, rho, g):
     _S_p0[..., 0, 0] = 1
     _Cq_p0 = np.zeros((1, 1))
     _Cq_p0[..., 0, 0] = 1
-    return ((_M_p0,), (_C_p1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (_Cq_p0,), (), (), ())
+    return ((_M_p0,), (_C_p1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (), (_Cq_p0,), (), (), ())
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

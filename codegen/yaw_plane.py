@@ -28,8 +28,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 2, 2), C (..., 2, 2), K (..., 2, 2), F (..., 2, 1)
-        G (..., 2, 1), R (..., 2, 2), S (..., 2, 2), Cq (..., 3, 2)
-        Cv (..., 3, 2), Ca (..., 3, 2), D (..., 3, 1)
+        G (..., 2, 1), R (..., 2, 2), S (..., 2, 2), Fq (..., 2, 1)
+        Cq (..., 3, 2), Cv (..., 3, 2), Ca (..., 3, 2), D (..., 3, 1)
     state_space():
         A (..., 4, 4), B (..., 4, 1), C (..., 3, 4), D (..., 3, 1)
     eigenvalues(): (..., 4)
@@ -72,11 +72,11 @@ PARAMETERS = (
 STATES = ('chassis_y', 'chassis_yaw', 'chassis_y_dot', 'chassis_yaw_dot')
 INPUTS = ('delta_f',)
 OUTPUTS = ('yaw_rate', 'lateral_acceleration', 'body_slip')
-SHAPES = (('M', (2, 2)), ('C', (2, 2)), ('K', (2, 2)), ('F', (2, 1)), ('G', (2, 1)), ('R', (2, 2)), ('S', (2, 2)), ('Cq', (3, 2)), ('Cv', (3, 2)), ('Ca', (3, 2)), ('D', (3, 1)))
+SHAPES = (('M', (2, 2)), ('C', (2, 2)), ('K', (2, 2)), ('F', (2, 1)), ('G', (2, 1)), ('R', (2, 2)), ('S', (2, 2)), ('Fq', (2, 1)), ('Cq', (3, 2)), ('Cv', (3, 2)), ('Ca', (3, 2)), ('D', (3, 1)))
 SPEED = 'u'
-_DEPENDS = (('M', ('m', 'Izz')), ('C', ('u', 'a', 'b', 'cf', 'cr')), ('K', ('a', 'b', 'cf', 'cr')), ('F', ('a', 'cf')), ('G', ()), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ('u',)), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'R', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (-1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', (-1, 0)), ('Ca', (0,)), ('D', ()))
+_DEPENDS = (('M', ('m', 'Izz')), ('C', ('u', 'a', 'b', 'cf', 'cr')), ('K', ('a', 'b', 'cf', 'cr')), ('F', ('a', 'cf')), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ()), ('Cv', ('u',)), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'R', 'Fq', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (-1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', (-1, 0)), ('Ca', (0,)), ('D', ()))
 _UNUSED = ()
 
 
@@ -129,7 +129,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -143,6 +143,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -488,7 +489,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -805,13 +806,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1040,6 +1044,7 @@ def _kernel(u, a, b, m, Izz, cf, cr):
     _S = np.zeros((2, 2))
     _S[..., 0, 0] = 1
     _S[..., 1, 1] = 1
+    _Fq = np.zeros((2, 1))
     _Cq = np.zeros((3, 2))
     _Cq[..., 2, 1] = -1
     _Cv = np.zeros(_bshape(u) + (3, 2))
@@ -1048,7 +1053,7 @@ def _kernel(u, a, b, m, Izz, cf, cr):
     _Ca = np.zeros((3, 2))
     _Ca[..., 1, 0] = 1
     _D = np.zeros((3, 1))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(a, b, m, Izz, cf, cr):
@@ -1081,7 +1086,7 @@ def _speed_kernel(a, b, m, Izz, cf, cr):
     _Cv_p0[..., 0, 1] = 1
     _Ca_p0 = np.zeros((3, 2))
     _Ca_p0[..., 1, 0] = 1
-    return ((_M_p0,), (_C_m1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (_Cq_p0,), (_Cv_m1, _Cv_p0), (_Ca_p0,), ())
+    return ((_M_p0,), (_C_m1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (), (_Cq_p0,), (_Cv_m1, _Cv_p0), (_Ca_p0,), ())
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))

@@ -168,8 +168,11 @@ def derive(
                                                              convention))
         out = out._replace(Cq=product(out.Cq, eqs.P))
     else:
-        out = _outputs(asm, part, eqs.R, eqs.S, convention, lags.channels)
+        out = _outputs(asm, part, eqs.R, eqs.S, convention, lags.channels, eqs.Fq)
     units = [_unit_of(c) for c in eqs.coordinates]
+    if len(lags) and eqs.Fq is not None:
+        raise ModelError(None, "lag states together with an input on a first-order massless "
+                               "coordinate are not supported")
     if len(lags):  # the item-contributed first-order states, appended last
         eqs, out = append_lag_states(lags, eqs, out, nu, ny)
         units += lags.units
@@ -183,6 +186,7 @@ def derive(
         outputs=[signal_name(s.name) for s in asm.outputs],
         M=_clean(eqs.M), C=_clean(eqs.C), K=_clean(eqs.K), F=_clean(eqs.F), G=_clean(eqs.G),
         R=_clean(eqs.R), S=_clean(eqs.S),
+        Fq=_clean(eqs.Fq) if eqs.Fq is not None else sp.zeros(len(eqs.coordinates), nu),
         Cq=_clean(out.Cq), Cv=_clean(out.Cv), Ca=_clean(out.Ca), D=_clean(out.D),
         parameters=list(system.parameters),
         input_units=[a.record.units for a in asm.inputs],
@@ -357,8 +361,10 @@ class OutputMatrices(NamedTuple):
 
 
 def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convention: str,
-             extra: Sequence = ()) -> OutputMatrices:
-    """Output matrices of the sensors, then of the ``extra`` readings (lag channels)."""
+             extra: Sequence = (), Fq: sp.Matrix | None = None) -> OutputMatrices:
+    """Output matrices of the sensors, then of the ``extra`` readings (lag channels);
+    with ``q' = R q + S v + Fq u`` a rate reading gets ``Fq`` in ``D``, and an
+    acceleration reading of such a coordinate (it would need ``u'``) is refused."""
     nq, nv = part.nq, S.shape[1]
     readings = list(asm.outputs) + list(extra)
     ny, nu = len(readings), len(asm.inputs)
@@ -379,7 +385,18 @@ def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convent
                 Cv[i, :] = cTS
                 if cV is not None:
                     Cq[i, :] += cV
+                if Fq is not None:
+                    D[i, :] += product(cT, Fq)
             else:
+                if Fq is not None:
+                    if not product(cT, Fq).is_zero_matrix:
+                        raise ModelError(s.name, "reads the acceleration of a massless "
+                                                  "coordinate that an input moves directly "
+                                                  "(it would need the input's rate): read its "
+                                                  "position or rate, or give the body mass")
+                    D[i, :] += product(cTR, Fq)
+                    if cV is not None:
+                        D[i, :] += product(cV, Fq)
                 Ca[i, :] = cTS
                 Cq[i, :] = product(cTR, R)
                 Cv[i, :] = product(cTR, S)
@@ -387,7 +404,7 @@ def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convent
                     Cq[i, :] += product(cV, R)
                     Cv[i, :] += product(cV, S)
         if it.actuator is not None:
-            D[i, act_names.index(it.actuator)] = it.actuator_gain
+            D[i, act_names.index(it.actuator)] += it.actuator_gain
     return OutputMatrices(Cq, Cv, Ca, D)
 
 

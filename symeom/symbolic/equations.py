@@ -91,7 +91,7 @@ class Equations:
     M, C, K, F, G : sympy.Matrix
         Dynamic matrices (shapes nv x nv, nv x nv, nv x nq, nv x nu, nv x nu).
     R, S : sympy.Matrix
-        Kinematic matrices (nq x nq, nq x nv).
+        Kinematic matrices (nq x nq, nq x nv): ``q' = R q + S v + Fq u``.
     Cq, Cv, Ca, D : sympy.Matrix
         Output matrices (ny x nq, ny x nv, ny x nv, ny x nu).
     parameters : list of Parameter
@@ -108,6 +108,10 @@ class Equations:
     statics : Statics or None
         The derivation's static problem (solved lazily); ``None``: rebuilt from
         ``system`` when :attr:`preloads` is first asked for.
+    Fq : sympy.Matrix
+        Input matrix of the kinematics (nq x nu): zero unless an input acts on a
+        first-order massless coordinate (a steer force at a massless compliant
+        wheel); given as None it is zero.
     substitutions : tuple of dict
         The replacements :meth:`subs` applied since the derivation, in order;
         :attr:`preloads` applies them too, so every derived quantity of a
@@ -140,6 +144,16 @@ class Equations:
     system: System | None = field(default=None, repr=False, compare=False)
     statics: Statics | None = field(default=None, repr=False, compare=False)
     substitutions: tuple[dict, ...] = field(default=(), repr=False, compare=False)
+    Fq: sp.Matrix | None = None
+
+    def __post_init__(self) -> None:
+        if self.Fq is None:
+            self.Fq = sp.zeros(self.R.rows, self.F.cols)
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        if self.__dict__.get("Fq") is None:  # pickled before Fq existed
+            self.Fq = sp.zeros(self.R.rows, self.F.cols)
 
     @cached_property
     def preloads(self) -> dict[str, sp.Matrix]:
@@ -194,10 +208,9 @@ class Equations:
         return ordered + rest
 
     def matrices(self) -> dict[str, sp.Matrix]:
-        """All matrices by name: M, C, K, F, G, R, S, Cq, Cv, Ca, D."""
-        return {
-            n: getattr(self, n) for n in ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
-        }
+        """All matrices by name: M, C, K, F, G, R, S, Fq, Cq, Cv, Ca, D."""
+        names = ("M", "C", "K", "F", "G", "R", "S", "Fq", "Cq", "Cv", "Ca", "D")
+        return {n: getattr(self, n) for n in names}
 
     # --------------------------------------------------------------- forms
     def descriptor(self) -> Descriptor:
@@ -220,14 +233,14 @@ class Equations:
         if self.G.is_zero_matrix:
             E = sp.diag(sp.eye(nq), self.M)
             A = _blocks([[self.R, self.S], [-self.K, -self.C]])
-            B = Z(nq, nu).col_join(self.F) if nu else Z(nq + nv, 0)
+            B = self.Fq.col_join(self.F) if nu else Z(nq + nv, 0)
             states = self.states
         else:
             E = sp.diag(sp.eye(nq), Z(nv, nv), sp.eye(nv))
             A = _blocks([[self.R, self.S, Z(nq, nv)],
                          [Z(nv, nq), -self.M, sp.eye(nv)],
                          [-self.K, -self.C, Z(nv, nv)]])
-            B = sp.Matrix.vstack(Z(nq, nu), self.G, self.F)
+            B = sp.Matrix.vstack(self.Fq, self.G, self.F)
             states = self.states + [f"{s}_momentum" for s in self.speeds]
         if self.Ca.is_zero_matrix:
             Cx = self.Cq.row_join(self.Cv) if ny else Z(0, nq + nv)
@@ -286,11 +299,11 @@ class Equations:
             return m.applyfunc(lambda e: canonical(e) if e != 0 and small else e)
 
         if MG.is_zero_matrix:
-            B = sp.Matrix.vstack(sp.zeros(nq, nu), MF)
+            B = sp.Matrix.vstack(self.Fq, MF)
             D = self.D + (clean(self.Ca * MF) if not self.Ca.is_zero_matrix else
                           sp.zeros(*self.D.shape))
         else:
-            B = clean(sp.Matrix.vstack(self.S * MG, MF - MC * MG))
+            B = clean(sp.Matrix.vstack(self.S * MG + self.Fq, MF - MC * MG))
             # y = Cq q + Cv v + Ca v' + D u, with v = x2 + MG u and v' = -MK q - MC v + MF u
             D = clean(self.D + (self.Cv - self.Ca * MC) * MG + self.Ca * MF)
         if self.Ca.is_zero_matrix:
@@ -413,6 +426,10 @@ class Equations:
         which: tuple[str, ...] = ("M", "C", "K", "F", "G")
         if not self.is_holonomic:
             which = ("R", "S") + which
+        if not self.Fq.is_zero_matrix:
+            head = head.replace(r"\mathbf{S}\mathbf{v}",
+                                r"\mathbf{S}\mathbf{v} + \mathbf{F_q}\mathbf{u}")
+            which = ("Fq",) + which
         return "$$" + head + r"\\" + self.latex(which) + "$$"
 
     def to_markdown(self) -> str:
@@ -425,7 +442,7 @@ class Equations:
         lines.append("Outputs: " + ", ".join(f"`{c}`" for c in self.outputs))
         lines.append("")
         for n, m in self.matrices().items():
-            if m.shape[0] and m.shape[1] and not (n in ("R",) and m.is_zero_matrix):
+            if m.shape[0] and m.shape[1] and not (n in ("R", "Fq") and m.is_zero_matrix):
                 if self.is_holonomic and n in ("R", "S"):
                     continue
                 lines += ["$$", rf"\mathbf{{{n}}} = " + sp.latex(m), "$$", ""]

@@ -7,8 +7,11 @@ equations of motion is a force balance::
     C_zx v_x + C_zz z' + K_zq q = F_z u + G_z u'        (M_zz = 0, M_zx = 0)
 
 * With damping on it (``C_zz`` non-singular) it is a *first-order* coordinate:
-  ``z' = -C_zz^-1 (C_zx v_x + K_zq q)``, which is the kinematic form
-  ``q' = R q + S v`` with the speeds ``v = x'`` of the massive coordinates only.
+  ``z' = -C_zz^-1 (C_zx v_x + K_zq q - F_z u)``, which is the kinematic form
+  ``q' = R q + S v + Fq u`` with the speeds ``v = x'`` of the massive coordinates
+  only (``Fq = 0`` unless an input acts on ``z``: a steer force at a compliant
+  massless wheel); the bodies feel ``C_xz z'``, whose input part moves to their
+  ``F``.
 * With only springs on it (``C`` has no entry in its rows and columns) it
   follows the others quasi-statically, ``z = -K_zz^-1 K_zx x`` (static
   condensation), and drops out of the coordinates.
@@ -17,10 +20,10 @@ Both are exact for a massless coordinate.  A force input acting directly on a
 condensed coordinate (``F_z`` non-zero) passes quasi-statically to the bodies
 its springs hold: ``z = -K_zz^-1 K_zx x + K_zz^-1 F_z u``, so the bodies feel
 ``F_x - K_xz K_zz^-1 F_z`` and outputs reading ``z`` get ``K_zz^-1 F_z`` in
-``D`` (``ReducedEquations.H``).  An input on a damped (first-order) massless
-coordinate, an input rate (``G_z``) on any, and a coordinate that is partly
-damped are refused with a clear error; so is a system with no mass at all
-(named as the first-order or static system it is).  This is EoM's descriptor
+``D`` (``ReducedEquations.H``).  An input rate (``G_z``) on a massless
+coordinate, and a coordinate that is partly damped, are refused with a clear
+error; so is a system with no mass at all (named as the first-order or static
+system it is).  This is EoM's descriptor
 reduction (a singular E, index one) done symbolically.
 """
 
@@ -101,29 +104,29 @@ def eliminate_massless(eqs: ReducedEquations, nonholonomic: bool, body_of: Calla
                                "the actuator to a body with mass")
     Czz = C.extract(Z, Z)
     if GenericMatrix(Czz).rank() == len(Z):
-        if forced:
-            raise ModelError(None, f"an input acts directly on the damped massless "
-                                   f"coordinate(s) {label}: that makes them first-order "
-                                   "coordinates driven by the input (z' = ... + u), which "
-                                   "the kinematic form q' = R q + S v cannot express; move "
-                                   "the actuator to a body with mass, or give them mass")
-        # first order: z' = -Czz^-1 (Czx x' + Kz q)
-        rhs = C.extract(Z, X).row_join(K.extract(Z, every))
-        sol = solve_blockwise(Czz, -rhs)
-        Sz, Rz = sol[:, : len(X)], sol[:, len(X):]
+        # first order: z' = -Czz^-1 (Czx x' + Kz q) + Czz^-1 Fz u
+        cols = list(range(F.cols))
+        rhs = (-C.extract(Z, X)).row_join(-K.extract(Z, every)).row_join(F.extract(Z, cols))
+        sol = solve_blockwise(Czz, rhs)
+        Sz, Rz = sol[:, : len(X)], sol[:, len(X): len(X) + M.rows]
+        Bz = sol[:, len(X) + M.rows:]
         R, S = sp.zeros(M.rows, M.rows), sp.zeros(M.rows, len(X))
         for k, i in enumerate(X):
             S[i, k] = 1
+        Fq = sp.zeros(M.rows, F.cols) if forced else None
         for k, i in enumerate(Z):
             R[i, :] = Rz[k, :]
             S[i, :] = Sz[k, :]
+            if Fq is not None:
+                Fq[i, :] = Bz[k, :]
         Cxz = C.extract(X, Z)
+        Fx = F.extract(X, cols)  # the x rows feel Cxz z', whose input part moves to F
         return ReducedEquations(
             coordinates=list(names), speeds=[f"{names[i]}_dot" for i in X],
             M=M.extract(X, X), C=C.extract(X, X) + product(Cxz, Sz),
             K=K.extract(X, every) + product(Cxz, Rz),
-            F=F.extract(X, list(range(F.cols))), G=G.extract(X, list(range(G.cols))),
-            R=R, S=S, P=sp.eye(M.rows))
+            F=Fx - product(Cxz, Bz) if forced else Fx, G=G.extract(X, list(range(G.cols))),
+            R=R, S=S, P=sp.eye(M.rows), Fq=Fq)
     if generic_zero(C.extract(Z, every)) and generic_zero(C.extract(every, Z)):
         Kzz = K.extract(Z, Z)
         if GenericMatrix(Kzz).rank() < len(Z):

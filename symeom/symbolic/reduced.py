@@ -3,7 +3,9 @@
 Every reduction of :func:`symeom.derive` (none, massless coordinates,
 nonholonomic constraints) hands on the same record::
 
-    q' = R q + S v,    M v' + C v + K q = F u + G u',    q_all = P q
+    q' = R q + S v + Fq u,    M v' + C v + K q = F u + G u',    q_all = P q
+
+(``Fq`` is non-zero only where an input acts on a damped massless coordinate.)
 
 ``q_all`` are the coordinates the outputs are read in (``P = I`` unless
 massless coordinates were condensed out statically).
@@ -29,12 +31,15 @@ class ReducedEquations:
     M, C, K, F, G : sympy.Matrix
         ``M v' + C v + K q = F u + G u'``.
     R, S : sympy.Matrix
-        Kinematics ``q' = R q + S v``.
+        Kinematics ``q' = R q + S v (+ Fq u)``.
     P : sympy.Matrix
         ``q_all = P q``: all the coordinates before static condensation.
     H : sympy.Matrix or None
         ``q_all = P q + H u`` when a force input acts on a condensed massless
         coordinate (its static deflection per unit input); else None.
+    Fq : sympy.Matrix or None
+        ``q' = R q + S v + Fq u`` when a force input acts on a first-order (damped)
+        massless coordinate (its rate per unit input); else None.
     """
 
     coordinates: list[str]
@@ -49,6 +54,8 @@ class ReducedEquations:
     P: sp.Matrix
     #: ``q_all = P q + H u`` when an input acts on a condensed massless coordinate
     H: sp.Matrix | None = None
+    #: ``q' = R q + S v + Fq u`` when an input acts on a first-order massless coordinate
+    Fq: sp.Matrix | None = None
 
     @classmethod
     def holonomic(cls, coordinates: list[str], M: sp.Matrix, C: sp.Matrix, K: sp.Matrix,

@@ -62,6 +62,13 @@ class NumericEquations:
     statics: object = field(default=None, repr=False, compare=False)
     derivation_seconds: float = float("nan")
     parameters: list = field(default_factory=list)
+    #: ``q' = R q + S v + Fq u``; None: zero (the float path refuses inputs on massless
+    #: coordinates)
+    Fq: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.Fq is None:
+            self.Fq = np.zeros((np.shape(self.R)[0], np.shape(self.F)[1]))
 
     @property
     def states(self) -> list[str]:
