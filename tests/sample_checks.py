@@ -15,7 +15,7 @@ def matrices(eqs, **values) -> dict[str, np.ndarray]:
     """The numeric matrices of ``eqs`` (symbolic parameters at their defaults, or ``values``)."""
     subs = {p.symbol: values.get(p.name, p.default) for p in eqs.parameters}
     out = {}
-    for k in ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D"):
+    for k in ("M", "C", "K", "F", "G", "R", "S", "Fq", "Cq", "Cv", "Ca", "D"):
         m = getattr(eqs, k)
         out[k] = np.array((m.subs(subs) if subs else m).evalf(), dtype=float).reshape(m.shape)
     return out
@@ -23,14 +23,16 @@ def matrices(eqs, **values) -> dict[str, np.ndarray]:
 
 def transfer(eqs, s: complex, **values) -> np.ndarray:
     """``G(s)``, outputs by inputs, from the derived matrices of the structured form
-    ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``, ``y = Cq q + Cv v + Ca v' + D u``
-    (``Ca`` with ``v' = M^-1 (F u - C v - K q)``, as symeom and EoM):
-    ``q = (s I - R)^-1 S v`` and ``(M s + C + K (s I - R)^-1 S) v = (F + G s) u``."""
+    ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
+    ``y = Cq q + Cv v + Ca v' + D u`` (``Ca`` with ``v' = M^-1 (F u - C v - K q)``, as
+    symeom and EoM): ``q = (s I - R)^-1 (S v + Fq u)`` and
+    ``(M s + C + K (s I - R)^-1 S) v = (F + G s - K (s I - R)^-1 Fq) u``."""
     n = matrices(eqs, **values)
     nq = n["R"].shape[0]
-    Q = np.linalg.solve(s * np.eye(nq) - n["R"], n["S"])  # q = Q v
-    v = np.linalg.solve(n["M"] * s + n["C"] + n["K"] @ Q, n["F"] + n["G"] * s)
-    q = Q @ v
+    Q = np.linalg.solve(s * np.eye(nq) - n["R"], n["S"])  # q = Q v + W u
+    W = np.linalg.solve(s * np.eye(nq) - n["R"], n["Fq"])
+    v = np.linalg.solve(n["M"] * s + n["C"] + n["K"] @ Q, n["F"] + n["G"] * s - n["K"] @ W)
+    q = Q @ v + W
     acc = np.linalg.solve(n["M"], n["F"] - n["C"] @ v - n["K"] @ q)
     return n["Cq"] @ q + n["Cv"] @ v + n["Ca"] @ acc + n["D"]
 
