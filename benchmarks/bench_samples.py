@@ -63,6 +63,19 @@ DESCRIPTIONS = {
                           "the file's zero preloads"),
     "planar_loops": ("15 blocks pinned into planar loops", "mobility 1; independent "
                      "linearizer (slow test)"),
+    "yaw_plane_flex_steer": ("yaw plane, massless wheels on steer-compliance hinges",
+                             "hand virtual-work model (both conventions); bicycle with "
+                             "C / (1 + C (l + pt) / (k l^2))"),
+    "yaw_plane_roll_steer": ("yaw plane that rolls, roll-steer hinges", "hand virtual-work "
+                             "model; understeer + (tan ef + tan er) k_phi"),
+    "yaw_plane_flex_roll_steer": ("yaw plane: roll steer and steer compliance in series",
+                                  "hand virtual-work model (quasi-static and first-order "
+                                  "massless parts); steady turn"),
+    "roll_centre": ("full car on swing axles, anti-roll bars (mirrored)", "roll axis through "
+                    "the pivots (rotation centre); roll stiffness by hand; L/R decoupling"),
+    "quarter_car_planar_a_arm": ("planar A-arm corner under a lateral load, transient tyre",
+                                 "instant-centre kinematics by hand (4 geometries); Y / R "
+                                 "path-curvature stiffness"),
 }
 
 #: sample -> the symbolic parameters (default: all)
@@ -76,6 +89,14 @@ SYMBOLIC = {
     "full_car_a_arm_pushrod": ("u", "ks", "cs", "kt", "ct", "cf", "cr", "karb", "m", "Ix",
                                "Iy", "Iz"),
     "five_bar_pendulum": ("k1", "k2"),  # the file balances its own masses only
+    # a symbolic wheel mass is not zero: the massless wheels would become bodies
+    "yaw_plane_flex_steer": ("u", "a", "b", "cf", "cr", "ptf", "ptr", "ms", "Izs", "lf", "lr",
+                             "kf", "kr"),
+    "yaw_plane_flex_roll_steer": ("u", "a", "b", "cf", "cr", "ptf", "ptr", "ms", "Izs", "lf",
+                                  "lr", "kf", "kr", "ef", "er", "k_phi"),
+    # the suspension, tyre and inertia parameters (the geometry stays numeric)
+    "roll_centre": ("u", "m", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "cfy", "cry", "muf",
+                    "mur", "Ix", "Iy", "Iz", "g"),
 }
 
 

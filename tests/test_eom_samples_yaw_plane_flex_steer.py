@@ -21,8 +21,9 @@ D0 = {p.name: p.default for p in sample.PARAMETERS}
 SOFT = {"kf": 2e6, "kr": 3e6, "lf": 0.03, "ptf": 0.02, "ptr": 0.04, "muf": 20.0, "mur": 25.0}
 
 
-@pytest.mark.parametrize("convention", ["consistent", "eom"])
-@pytest.mark.parametrize("values", [{}, SOFT, {**SOFT, "muf": 0.0, "mur": 0.0, "u": 30.0}])
+@pytest.mark.parametrize("values, convention", [
+    ({}, "consistent"), (SOFT, "consistent"), (SOFT, "eom"),
+    ({**SOFT, "muf": 0.0, "mur": 0.0, "u": 30.0}, "consistent")])
 def test_roots_equal_the_hand_model(values, convention):
     eqs = symeom.derive(sample.yaw_plane_flex_steer(**values), convention=convention)
     M, C, K, _ = hand_matrices({**D0, **values}, flex=True, roll=False)

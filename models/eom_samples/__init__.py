@@ -19,5 +19,6 @@ SAMPLES = (
     "cross_axis_double_pendulum", "top", "ziegler", "n_dof", "beam", "hanging_chain",
     "bricard", "drag_race", "b_train", "bendy_bus", "full_car_ride",
     "quarter_car_a_arm_pushrod", "full_car_a_arm_pushrod", "pyramid", "five_bar_pendulum",
-    "planar_loops",
+    "planar_loops", "yaw_plane_flex_steer", "yaw_plane_roll_steer",
+    "yaw_plane_flex_roll_steer", "roll_centre", "quarter_car_planar_a_arm",
 )

@@ -159,16 +159,9 @@ def derive(
         check_mass(full.M, full.coordinates, body_of, massless)
         eqs = _nonholonomic(system, asm, part, full, speeds, convention) if asm.nonholonomic \
             else full
-    # outputs, read in all coordinates: q_all = P q and q_all' = R_all q_all + S_all v
-    if eqs.condensed:
-        out = _outputs(asm, part, sp.zeros(eqs.P.rows, eqs.P.rows), eqs.P, convention,
-                       lags.channels)
-        if eqs.H is not None:
-            out = out._replace(D=out.D + _static_feedthrough(asm, part, eqs.H, out.Cq,
-                                                             convention))
-        out = out._replace(Cq=product(out.Cq, eqs.P))
-    else:
-        out = _outputs(asm, part, eqs.R, eqs.S, convention, lags.channels, eqs.Fq)
+    # outputs, read in all coordinates q_all = P q (+ H u), q' = R q + S v (+ Fq u)
+    out = _outputs(asm, part, eqs.R, eqs.S, convention, lags.channels, eqs.Fq,
+                   eqs.P if eqs.condensed else None, eqs.H)
     units = [_unit_of(c) for c in eqs.coordinates]
     if len(lags) and eqs.Fq is not None:
         raise ModelError(None, "lag states together with an input on a first-order massless "
@@ -361,25 +354,50 @@ class OutputMatrices(NamedTuple):
 
 
 def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convention: str,
-             extra: Sequence = (), Fq: sp.Matrix | None = None) -> OutputMatrices:
-    """Output matrices of the sensors, then of the ``extra`` readings (lag channels);
-    with ``q' = R q + S v + Fq u`` a rate reading gets ``Fq`` in ``D``, and an
-    acceleration reading of such a coordinate (it would need ``u'``) is refused."""
-    nq, nv = part.nq, S.shape[1]
+             extra: Sequence = (), Fq: sp.Matrix | None = None, P: sp.Matrix | None = None,
+             H: sp.Matrix | None = None) -> OutputMatrices:
+    """Output matrices of the sensors, then of the ``extra`` readings (lag channels).
+
+    The items' rows read all coordinates ``q_all = P q + H u`` (``P``: massless
+    coordinates condensed, ``H``: their static deflection by an input) with
+    ``q' = R q + S v + Fq u``: a position reading gets ``H``, a rate reading ``Fq``,
+    in ``D``; a reading that would need the input's rate (the rate of a condensed
+    coordinate an input moves, the acceleration of a first-order one it drives) is
+    refused."""
+    nq, nv = R.shape[1], S.shape[1]
     readings = list(asm.outputs) + list(extra)
     ny, nu = len(readings), len(asm.inputs)
     Cq, Cv, Ca, D = sp.zeros(ny, nq), sp.zeros(ny, nv), sp.zeros(ny, nv), sp.zeros(ny, nu)
     act_names = [a.name for a in asm.inputs]
+
+    def rate_refused(s: Placed, what: str) -> ModelError:
+        return ModelError(s.name, f"reads the {what} of a massless coordinate that an input "
+                                  "moves directly (it would need the input's rate): read "
+                                  "a position there, or give the body mass")
+
     for i, s in enumerate(readings):
         it = s.record
-        cT = -it.gain * part.rows(s.blocks, s.nrows).dense(nq)
+        cT = -it.gain * part.rows(s.blocks, s.nrows).dense(part.nq)
+        cV = None
+        if it.order > 1 and it.frame == "body":
+            cV = -it.gain * part.rows(velocity_rows(asm, s, convention),
+                                      s.nrows).dense(part.nq)
+        if H is not None:  # position readings of q_all: their part H u
+            if it.order > 1 and not product(cT, H).is_zero_matrix:
+                raise rate_refused(s, "rate")
+            if it.order == 1:
+                D[i, :] += product(cT, H)
+            elif cV is not None and it.order == 2:
+                D[i, :] += product(cV, H)
+            elif cV is not None and not product(cV, H).is_zero_matrix:
+                raise rate_refused(s, "rate")
+        if P is not None:
+            cT = product(cT, P)
+            cV = product(cV, P) if cV is not None else None
         if it.order == 1:
             Cq[i, :] = cT
         else:
             cTR, cTS = product(cT, R), product(cT, S)
-            cV = None
-            if it.frame == "body":
-                cV = -it.gain * part.rows(velocity_rows(asm, s, convention), s.nrows).dense(nq)
             if it.order == 2:
                 Cq[i, :] = cTR
                 Cv[i, :] = cTS
@@ -390,10 +408,7 @@ def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convent
             else:
                 if Fq is not None:
                     if not product(cT, Fq).is_zero_matrix:
-                        raise ModelError(s.name, "reads the acceleration of a massless "
-                                                  "coordinate that an input moves directly "
-                                                  "(it would need the input's rate): read its "
-                                                  "position or rate, or give the body mass")
+                        raise rate_refused(s, "acceleration")
                     D[i, :] += product(cTR, Fq)
                     if cV is not None:
                         D[i, :] += product(cV, Fq)
@@ -406,20 +421,6 @@ def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convent
         if it.actuator is not None:
             D[i, act_names.index(it.actuator)] += it.actuator_gain
     return OutputMatrices(Cq, Cv, Ca, D)
-
-
-def _static_feedthrough(asm: Assembly, part: Partition, H: sp.Matrix, Cq_all: sp.Matrix,
-                        convention: str) -> sp.Matrix:
-    """``D`` of the outputs from the static deflection ``q_all = P q + H u`` of a massless
-    coordinate an input acts on; refuses outputs that would read the input's rate."""
-    n = H.rows
-    rates = _outputs(asm, part, sp.zeros(n, n), H, convention)
-    for i, s in enumerate(asm.outputs):
-        if not (all(e == 0 for e in rates.Cv.row(i)) and all(e == 0 for e in rates.Ca.row(i))):
-            raise ModelError(s.name, "reads the rate of a massless coordinate that an input "
-                                     "moves directly (it would need the input's rate): read "
-                                     "a position there, or give the body mass")
-    return product(Cq_all, H)
 
 
 def _independent_nonholonomic(system: System, A_nh: sp.Matrix, B_nh: sp.Matrix,

@@ -16,7 +16,12 @@ equations of motion is a force balance::
   follows the others quasi-statically, ``z = -K_zz^-1 K_zx x`` (static
   condensation), and drops out of the coordinates.
 
-Both are exact for a massless coordinate.  A force input acting directly on a
+* Damped in some directions only (``C N = 0`` for some motions ``N`` of the
+  massless coordinates, as a rolling chassis without roll inertia between two
+  compliant massless wheels): the undamped combinations are condensed first
+  (``_split_quasi_static``), the rest are first-order.
+
+All are exact for a massless coordinate.  A force input acting directly on a
 condensed coordinate (``F_z`` non-zero) passes quasi-statically to the bodies
 its springs hold: ``z = -K_zz^-1 K_zx x + K_zz^-1 F_z u``, so the bodies feel
 ``F_x - K_xz K_zz^-1 F_z`` and outputs reading ``z`` get ``K_zz^-1 F_z`` in
@@ -154,5 +159,75 @@ def eliminate_massless(eqs: ReducedEquations, nonholonomic: bool, body_of: Calla
             M=product(P.T, M, P), C=product(P.T, C, P), K=product(P.T, K, P),
             F=Fx, G=product(P.T, G),
             R=sp.zeros(len(X), len(X)), S=sp.eye(len(X)), P=P, H=H if forced else None)
-    raise ModelError(None, f"the massless coordinate(s) {label} are damped in some directions "
-                           "only: not supported; give them mass, or damping in every direction")
+    split = _split_quasi_static(eqs, Z, X)
+    if split is None:
+        raise ModelError(None, f"the massless coordinate(s) {label} are damped in some "
+                               "directions only, and their damping does not separate a "
+                               "quasi-static part: not supported; give them mass, or damping "
+                               "in every direction")
+    reduced, P, H = split
+    inner = eliminate_massless(reduced, nonholonomic, body_of)
+    if inner is None or inner.condensed:
+        raise ModelError(None, f"the massless coordinate(s) {label}: no first-order part "
+                               "after the quasi-static one (not supported)")
+    return ReducedEquations(inner.coordinates, inner.speeds, inner.M, inner.C, inner.K,
+                            inner.F, inner.G, inner.R, inner.S, P, H, inner.Fq)
+
+
+def _split_quasi_static(eqs: ReducedEquations, Z: list[int], X: list[int]
+                        ) -> tuple[ReducedEquations, sp.Matrix, sp.Matrix | None] | None:
+    """Massless coordinates damped in some directions only: condense the undamped ones.
+
+    ``N`` spans the motions of the massless coordinates that no damper feels
+    (``C N = 0``, ``N^T C = 0``); along them the equations are static,
+    ``N^T (K q_all - F u) = 0``.  With ``q_all = P0 q + N w`` (``q`` all coordinates
+    but ``d = dim N`` massless ones, ``Zs``, where ``N`` is normalized to ``I``),
+    ``w = (N^T K N)^-1 N^T (F u - K P0 q)``, so ``q_all = P q + H u``; the rows of
+    ``Zs`` follow from the static ones and the others', which are kept (``M N = 0``
+    and ``C N = 0``: no input rate appears).  Returns the kept equations (their
+    massless coordinates now all damped), ``P`` and ``H`` (None without input), or
+    None when the damping does not separate such directions.
+    """
+    M, C, K, F, G, names = eqs.M, eqs.C, eqs.K, eqs.F, eqs.G, eqs.coordinates
+    n = M.rows
+    null = C.extract(list(range(n)), Z).nullspace()
+    if not null:
+        return None
+    Nz = sp.Matrix.hstack(*null)
+    d = Nz.cols
+    for Zs_local in _subsets(len(Z), d):
+        block = Nz.extract(Zs_local, list(range(d)))
+        if GenericMatrix(block).rank() == d:
+            break
+    else:
+        return None
+    Nz = product(Nz, block.inv())
+    N = sp.zeros(n, d)
+    for k, i in enumerate(Z):
+        N[i, :] = Nz[k, :]
+    if not generic_zero(product(N.T, C)):
+        return None
+    Zs = [Z[k] for k in Zs_local]
+    kept = [i for i in range(n) if i not in Zs]
+    P0 = sp.zeros(n, len(kept))
+    for k, i in enumerate(kept):
+        P0[i, k] = 1
+    NtK = product(N.T, K)
+    W = solve_blockwise(product(NtK, N), (-product(NtK, P0)).row_join(product(N.T, F)))
+    P = P0 + product(N, W[:, : len(kept)])
+    Hw = product(N, W[:, len(kept):])
+    forced = not generic_zero(Hw)
+    cols = list(range(F.cols))
+    reduced = ReducedEquations.holonomic(
+        [names[i] for i in kept], M.extract(kept, kept), C.extract(kept, kept),
+        product(K.extract(kept, list(range(n))), P),
+        F.extract(kept, cols) - product(K.extract(kept, list(range(n))), Hw),
+        G.extract(kept, list(range(G.cols))))
+    return reduced, P, Hw if forced else None
+
+
+def _subsets(n: int, d: int):
+    """Index subsets of size ``d`` of ``range(n)``, the last indices first."""
+    from itertools import combinations
+
+    return (list(c) for c in combinations(reversed(range(n)), d))
