@@ -144,7 +144,7 @@ class Equations:
     system: System | None = field(default=None, repr=False, compare=False)
     statics: Statics | None = field(default=None, repr=False, compare=False)
     substitutions: tuple[dict, ...] = field(default=(), repr=False, compare=False)
-    Fq: sp.Matrix | None = None
+    Fq: sp.Matrix = None  # None: zero (set in __post_init__)
 
     def __post_init__(self) -> None:
         if self.Fq is None:

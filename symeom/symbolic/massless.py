@@ -34,7 +34,7 @@ reduction (a singular E, index one) done symbolically.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import sympy as sp
 
@@ -226,7 +226,7 @@ def _split_quasi_static(eqs: ReducedEquations, Z: list[int], X: list[int]
     return reduced, P, Hw if forced else None
 
 
-def _subsets(n: int, d: int):
+def _subsets(n: int, d: int) -> Iterator[list[int]]:
     """Index subsets of size ``d`` of ``range(n)``, the last indices first."""
     from itertools import combinations
 
