@@ -78,3 +78,28 @@ def test_symbolic_state_space_equals_the_compiled_one():
 def test_an_acceleration_reading_of_the_pushed_node_is_refused():
     with pytest.raises(symeom.ModelError, match="z_acc.*acceleration of a massless"):
         symeom.derive(node_system(acceleration=True))
+
+
+def test_an_undamped_massless_node_is_condensed_and_a_damped_one_is_first_order():
+    """A second massless node B hangs between node A (spring k3) and the ground (k4),
+    undamped: it follows A quasi-statically, ``z_B = k3 z_A / (k3 + k4)``, and A sees
+    the series rate ``ks = k3 k4 / (k3 + k4)`` to the ground besides its damper:
+    ``x / f = k2 / ((m s^2 + k1 + k2)(c s + k2 + ks) - k2^2)``."""
+    k3, k4 = 700.0, 900.0
+    s = node_system()
+    s.add(Body("node B", location=(0, 0, 3)))
+    s.add(RigidPoint("node B slider", ("node B", "ground"), (0, 0, 0), forces=2, moments=3,
+                     axis=(0, 0, 1)))
+    for name, pair, k in (("k3", ("node B", "node"), k3), ("k4", ("node B", "ground"), k4)):
+        s.add(FlexPoint(name, pair, (0, 0, 3), forces=1, moments=0, axis=(0, 0, 1),
+                        stiffness=(k, 0)))
+    s.add(Sensor("zB", ("ground", "node B"), ((0, 0, 0), (0, 0, 1))))
+    eqs = symeom.derive(s)
+    ks = k3 * k4 / (k3 + k4)
+    ss = eqs.compile().state_space()
+    for p in (0.0, 3.0j, 2.0 + 40.0j):
+        den = (m * p**2 + k1 + k2) * (c * p + k2 + ks) - k2**2
+        G = (ss.C @ np.linalg.solve(p * np.eye(ss.A.shape[0]) - ss.A, ss.B) + ss.D)[:, 0]
+        zA = (m * p**2 + k1 + k2) / den
+        np.testing.assert_allclose(G, [k2 / den, zA, p * zA, k3 / (k3 + k4) * zA], rtol=1e-10,
+                                   atol=1e-14)
