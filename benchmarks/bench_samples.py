@@ -92,11 +92,13 @@ SYMBOLIC = {
     # a symbolic wheel mass is not zero: the massless wheels would become bodies
     "yaw_plane_flex_steer": ("u", "a", "b", "cf", "cr", "ptf", "ptr", "ms", "Izs", "lf", "lr",
                              "kf", "kr"),
+    # the roll-steer angles stay numeric (their sines and cosines)
     "yaw_plane_flex_roll_steer": ("u", "a", "b", "cf", "cr", "ptf", "ptr", "ms", "Izs", "lf",
-                                  "lr", "kf", "kr", "ef", "er", "k_phi"),
+                                  "lr", "kf", "kr", "k_phi"),
     # the suspension, tyre and inertia parameters (the geometry stays numeric)
     "roll_centre": ("u", "m", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "cfy", "cry", "muf",
                     "mur", "Ix", "Iy", "Iz", "g"),
+    "quarter_car_planar_a_arm": ("u", "cf", "m", "mu", "ks", "cs", "kt", "ct", "Y", "g"),
 }
 
 

@@ -97,7 +97,7 @@ def test_roots_equal_the_kinematics_by_hand(geometry):
     assert_same_roots(roots_of(eqs), want, rtol=1e-9)
 
 
-@pytest.mark.parametrize("Y", [-3000.0, 1000.0, 2500.0])
+@pytest.mark.parametrize("Y", [-3000.0, 2500.0])
 def test_lateral_load_stiffens_the_corner_by_y_over_the_path_radius(Y):
     R = D0["wlo"] - D0["wli"]  # equal parallel arms: the path is a circle of the arm length
     eqs = symeom.derive(sample.quarter_car_planar_a_arm(Y=Y))

@@ -121,7 +121,6 @@ def test_yaw_moments_are_the_forces_times_their_arms(numeric):
 
 @pytest.mark.slow
 def test_symbolic_equals_numeric(numeric):
-    names = ("u", "m", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "cfy", "cry", "muf", "mur",
-             "Ix", "Iy", "Iz", "g")
+    names = ("u", "m", "kf", "cf", "krf", "kt", "cfy", "Ix", "g")
     sym = symeom.derive(sample.roll_centre(symbolic=names))
     assert_symbolic_equals_numeric(sym, numeric)

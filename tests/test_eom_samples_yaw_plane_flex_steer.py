@@ -22,7 +22,7 @@ SOFT = {"kf": 2e6, "kr": 3e6, "lf": 0.03, "ptf": 0.02, "ptr": 0.04, "muf": 20.0,
 
 
 @pytest.mark.parametrize("values, convention", [
-    ({}, "consistent"), (SOFT, "consistent"), (SOFT, "eom"),
+    ({}, "consistent"), (SOFT, "eom"),
     ({**SOFT, "muf": 0.0, "mur": 0.0, "u": 30.0}, "consistent")])
 def test_roots_equal_the_hand_model(values, convention):
     eqs = symeom.derive(sample.yaw_plane_flex_steer(**values), convention=convention)

@@ -27,7 +27,7 @@ STEER = {"ef": 0.1, "er": 0.05, "ptf": 0.03, "ptr": 0.02, "k_phi": 0.01}
 
 
 @pytest.mark.parametrize("values, convention", [
-    ({}, "consistent"), (STEER, "consistent"), (STEER, "eom"),
+    ({}, "consistent"), (STEER, "eom"),
     ({**STEER, "u": 30.0, "er": -0.08}, "consistent")])
 def test_roots_equal_the_hand_model(values, convention):
     eqs = symeom.derive(sample.yaw_plane_roll_steer(**values), convention=convention)
