@@ -92,9 +92,8 @@ SYMBOLIC = {
     # a symbolic wheel mass is not zero: the massless wheels would become bodies
     "yaw_plane_flex_steer": ("u", "a", "b", "cf", "cr", "ptf", "ptr", "ms", "Izs", "lf", "lr",
                              "kf", "kr"),
-    # the roll-steer angles stay numeric (their sines and cosines)
-    "yaw_plane_flex_roll_steer": ("u", "a", "b", "cf", "cr", "ptf", "ptr", "ms", "Izs", "lf",
-                                  "lr", "kf", "kr", "k_phi"),
+    # the geometry stays numeric (with it, 14 symbols: no result in 150 s)
+    "yaw_plane_flex_roll_steer": ("u", "cf", "cr", "ms", "Izs", "kf", "kr", "k_phi"),
     # the suspension, tyre and inertia parameters (the geometry stays numeric)
     "roll_centre": ("u", "m", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "cfy", "cry", "muf",
                     "mur", "Ix", "Iy", "Iz", "g"),
