@@ -401,6 +401,19 @@ def test_input_on_a_massless_node_passes_quasi_statically():
     np.testing.assert_allclose(np.abs(fr.response[:, 0, 0]), [0.03, 0.01], rtol=1e-9)
 
 
-def test_input_on_a_damped_massless_node_is_refused_with_the_reason():
-    with pytest.raises(ModelError, match="first-order coordinates driven by the input"):
-        symeom.derive(node_model(node_damping=3.0))
+def test_input_on_a_damped_massless_node_is_a_first_order_coordinate_it_drives():
+    """With the damper c2 = 3 N s/m beside k2 the node is first order and f drives it
+    (``q' = R q + S v + Fq u``): the node still passes f to the block at once,
+    2 x'' + x' + 100 x = f, and its stretch r = z - x follows 3 r' + 50 r = f, so
+    x/f = 1/(2 s^2 + s + 100), z/f = x/f + 1/(3 s + 50) and the roots are the block's
+    pair and -50/3."""
+    eqs = symeom.derive(node_model(node_damping=3.0))
+    ss = eqs.compile().state_space()
+    for s in (0.0, 5.0j, 1.0 + 30.0j):
+        x = 1 / (2 * s**2 + s + 100)
+        G = ss.C @ np.linalg.solve(s * np.eye(ss.A.shape[0]) - ss.A, ss.B) + ss.D
+        np.testing.assert_allclose(np.abs(G[:, 0]), np.abs([x + 1 / (3 * s + 50), x]),
+                                   rtol=1e-10)
+    want = np.concatenate([np.roots([2, 1, 100]), [-50 / 3]])
+    np.testing.assert_allclose(np.sort_complex(eqs.compile().eigenvalues()),
+                               np.sort_complex(want), rtol=1e-10)
