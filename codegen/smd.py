@@ -882,6 +882,8 @@ class NumericModel(_NumericCore):
                 D = D + Cv @ MG
             else:
                 B[nq:] = MF
+            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
+                B[:nq] += mats.Fq
             C = np.empty((Cq.shape[0], nq + nv))
             C[:, :nq], C[:, nq:] = Cq, Cv
             # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
