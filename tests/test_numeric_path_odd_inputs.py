@@ -149,11 +149,19 @@ def test_input_on_spring_held_massless_coordinate_is_quasi_static():
                                    rtol=1e-12, atol=1e-15)
 
 
-def test_input_on_damped_massless_coordinate_is_refused_alike():
-    """A force on a first-order (damped) massless node cannot be written q' = R q + S v:
-    the same refusal from both paths."""
-    _same_error(lambda: _massless_node(damped=True), ModelError,
-                "an input acts directly on the damped massless")
+def test_input_on_damped_massless_coordinate_derives_exactly_and_the_float_path_refuses():
+    """A force on a first-order (damped) massless node: the exact path writes it
+    ``q' = R q + S v + Fq u``, with the roots of
+    ``(10 s^2 + c s + k1)(c s + k1 + k2) - (c s + k1)^2`` (c = 5, k1 = 1000, k2 = 4000);
+    the float path does not carry ``Fq`` yet and refuses it by name."""
+    c, k1, k2 = 5.0, 1000.0, 4000.0
+    want = np.roots(np.polysub(np.polymul([10.0, c, k1], [c, k1 + k2]),
+                               np.polymul([c, k1], [c, k1])))
+    exact = derive(_massless_node(damped=True))
+    np.testing.assert_allclose(np.sort_complex(exact.compile().eigenvalues()),
+                               np.sort_complex(want), rtol=1e-10)
+    with pytest.raises(ModelError, match="an input acts directly on the damped massless"):
+        derive_numeric(_massless_node(damped=True))
 
 
 @pytest.mark.parametrize("mass", [0.0, 1e-300])
