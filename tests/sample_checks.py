@@ -27,10 +27,16 @@ def transfer(eqs, s: complex, **values) -> np.ndarray:
     ``y = Cq q + Cv v + Ca v' + D u`` (``Ca`` with ``v' = M^-1 (F u - C v - K q)``, as
     symeom and EoM): ``q = (s I - R)^-1 (S v + Fq u)`` and
     ``(M s + C + K (s I - R)^-1 S) v = (F + G s - K (s I - R)^-1 Fq) u``."""
-    n = matrices(eqs, **values)
+    return transfer_of(matrices(eqs, **values), s)
+
+
+def transfer_of(n: dict, s: complex) -> np.ndarray:
+    """:func:`transfer` from numeric matrices ``n`` (``M, C, K, F, G, R, S, Cq, Cv, Ca, D``,
+    and ``Fq`` if not zero)."""
     nq = n["R"].shape[0]
     Q = np.linalg.solve(s * np.eye(nq) - n["R"], n["S"])  # q = Q v + W u
-    W = np.linalg.solve(s * np.eye(nq) - n["R"], n["Fq"])
+    Fq = n.get("Fq", np.zeros((nq, n["F"].shape[1])))
+    W = np.linalg.solve(s * np.eye(nq) - n["R"], Fq)
     v = np.linalg.solve(n["M"] * s + n["C"] + n["K"] @ Q, n["F"] + n["G"] * s - n["K"] @ W)
     q = Q @ v + W
     acc = np.linalg.solve(n["M"], n["F"] - n["C"] @ v - n["K"] @ q)
