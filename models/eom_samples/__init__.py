@@ -22,4 +22,5 @@ SAMPLES = (
     "full_car_a_arm_diff", "full_car_steering", "pyramid", "five_bar_pendulum", "planar_loops",
     "yaw_plane_flex_steer", "yaw_plane_roll_steer", "yaw_plane_flex_roll_steer", "roll_centre",
     "quarter_car_planar_a_arm",
+    "gsxr",
 )

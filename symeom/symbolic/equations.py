@@ -24,6 +24,7 @@ import sympy as sp
 
 from ..parameters import Parameter
 from .blocks import canonical
+from .conditions import substituted
 from .linalg import diagonal_blocks, solve_exact
 from .preload import Statics, item_preloads, statics_of
 
@@ -109,13 +110,17 @@ class Equations:
         The derivation's static problem (solved lazily); ``None``: rebuilt from
         ``system`` when :attr:`preloads` is first asked for.
     Fq : sympy.Matrix
-        Input matrix of the kinematics (nq x nu): zero unless an input acts on a
-        first-order massless coordinate (a steer force at a massless compliant
-        wheel); given as None it is zero.
+        Kinematics' input (nq x nu); zero unless an input drives a massless coordinate.
     substitutions : tuple of dict
         The replacements :meth:`subs` applied since the derivation, in order;
         :attr:`preloads` applies them too, so every derived quantity of a
         substituted copy agrees with its matrices.
+    conditions : tuple of Condition
+        What the items require of their symbolic fields (a thickness ``t`` positive,
+        a Poisson ratio in ``(-1, 0.5]``, an inertia matrix positive semi-definite;
+        :class:`~symeom.items.api.Condition`): :meth:`subs` refuses numbers that
+        violate them, and compiled models and generated modules refuse such
+        parameter values, naming the item, the field and the value.
     """
 
     name: str
@@ -144,16 +149,11 @@ class Equations:
     system: System | None = field(default=None, repr=False, compare=False)
     statics: Statics | None = field(default=None, repr=False, compare=False)
     substitutions: tuple[dict, ...] = field(default=(), repr=False, compare=False)
+    conditions: tuple = field(default=(), repr=False, compare=False)
     Fq: sp.Matrix = None  # None: zero (set in __post_init__)
 
     def __post_init__(self) -> None:
-        if self.Fq is None:
-            self.Fq = sp.zeros(self.R.rows, self.F.cols)
-
-    def __setstate__(self, state: dict) -> None:
-        self.__dict__.update(state)
-        if self.__dict__.get("Fq") is None:  # pickled before Fq existed
-            self.Fq = sp.zeros(self.R.rows, self.F.cols)
+        self.Fq = sp.zeros(self.R.rows, self.F.cols) if self.Fq is None else self.Fq
 
     @cached_property
     def preloads(self) -> dict[str, sp.Matrix]:
@@ -332,6 +332,10 @@ class Equations:
             not a real number or expression (a string, say).
         NonFiniteError
             For NaN or infinity.
+        ModelError
+            (the item's own subclass: ``MaterialError``, ``InertiaError`` ...) for a
+            value that violates one of the items' :attr:`conditions`, such as a
+            negative thickness, naming the item and the field.
         """
         from ..errors import ParameterError
         from ..parameters import item_symbols, to_sympy
@@ -358,10 +362,11 @@ class Equations:
             raise ParameterError(
                 None, f"model {self.name!r}: subs: unknown symbol(s) {', '.join(sorted(unknown))};"
                       f" the model's symbols are {', '.join(sorted(own)) or '(none)'}")
+        conditions = substituted(self.conditions, rep)
         new = {n: m.xreplace(rep) for n, m in self.matrices().items()}
         names = {s.name for s in rep}
         kept = [p for p in self.parameters if p.name not in names]
-        return replace(self, **new, parameters=kept,
+        return replace(self, **new, parameters=kept, conditions=conditions,
                        substitutions=(*self.substitutions, rep))
 
     def defaults(self) -> dict[sp.Symbol, float | None]:
@@ -426,10 +431,6 @@ class Equations:
         which: tuple[str, ...] = ("M", "C", "K", "F", "G")
         if not self.is_holonomic:
             which = ("R", "S") + which
-        if not self.Fq.is_zero_matrix:
-            head = head.replace(r"\mathbf{S}\mathbf{v}",
-                                r"\mathbf{S}\mathbf{v} + \mathbf{F_q}\mathbf{u}")
-            which = ("Fq",) + which
         return "$$" + head + r"\\" + self.latex(which) + "$$"
 
     def to_markdown(self) -> str:
