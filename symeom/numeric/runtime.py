@@ -245,13 +245,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -316,6 +319,8 @@ class NumericModel(_NumericCore):
                 D = D + Cv @ MG
             else:
                 B[nq:] = MF
+            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
+                B[:nq] += mats.Fq
             C = np.empty((Cq.shape[0], nq + nv))
             C[:, :nq], C[:, nq:] = Cq, Cv
             # every input matrix reaches A, B, C or D, so a non-finite entry shows in their

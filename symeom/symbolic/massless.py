@@ -7,26 +7,34 @@ equations of motion is a force balance::
     C_zx v_x + C_zz z' + K_zq q = F_z u + G_z u'        (M_zz = 0, M_zx = 0)
 
 * With damping on it (``C_zz`` non-singular) it is a *first-order* coordinate:
-  ``z' = -C_zz^-1 (C_zx v_x + K_zq q)``, which is the kinematic form
-  ``q' = R q + S v`` with the speeds ``v = x'`` of the massive coordinates only.
+  ``z' = -C_zz^-1 (C_zx v_x + K_zq q - F_z u)``, which is the kinematic form
+  ``q' = R q + S v + Fq u`` with the speeds ``v = x'`` of the massive coordinates
+  only (``Fq = 0`` unless an input acts on ``z``: a steer force at a compliant
+  massless wheel); the bodies feel ``C_xz z'``, whose input part moves to their
+  ``F``.
 * With only springs on it (``C`` has no entry in its rows and columns) it
   follows the others quasi-statically, ``z = -K_zz^-1 K_zx x`` (static
   condensation), and drops out of the coordinates.
 
-Both are exact for a massless coordinate.  A force input acting directly on a
+* Damped in some directions only (``C N = 0`` for some motions ``N`` of the
+  massless coordinates, as a rolling chassis without roll inertia between two
+  compliant massless wheels): the undamped combinations are condensed first
+  (``_split_quasi_static``), the rest are first-order.
+
+All are exact for a massless coordinate.  A force input acting directly on a
 condensed coordinate (``F_z`` non-zero) passes quasi-statically to the bodies
 its springs hold: ``z = -K_zz^-1 K_zx x + K_zz^-1 F_z u``, so the bodies feel
 ``F_x - K_xz K_zz^-1 F_z`` and outputs reading ``z`` get ``K_zz^-1 F_z`` in
-``D`` (``ReducedEquations.H``).  An input on a damped (first-order) massless
-coordinate, an input rate (``G_z``) on any, and a coordinate that is partly
-damped are refused with a clear error; so is a system with no mass at all
-(named as the first-order or static system it is).  This is EoM's descriptor
+``D`` (``ReducedEquations.H``).  An input rate (``G_z``) on a massless
+coordinate, and a coordinate that is partly damped, are refused with a clear
+error; so is a system with no mass at all (named as the first-order or static
+system it is).  This is EoM's descriptor
 reduction (a singular E, index one) done symbolically.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import sympy as sp
 
@@ -101,29 +109,29 @@ def eliminate_massless(eqs: ReducedEquations, nonholonomic: bool, body_of: Calla
                                "the actuator to a body with mass")
     Czz = C.extract(Z, Z)
     if GenericMatrix(Czz).rank() == len(Z):
-        if forced:
-            raise ModelError(None, f"an input acts directly on the damped massless "
-                                   f"coordinate(s) {label}: that makes them first-order "
-                                   "coordinates driven by the input (z' = ... + u), which "
-                                   "the kinematic form q' = R q + S v cannot express; move "
-                                   "the actuator to a body with mass, or give them mass")
-        # first order: z' = -Czz^-1 (Czx x' + Kz q)
-        rhs = C.extract(Z, X).row_join(K.extract(Z, every))
-        sol = solve_blockwise(Czz, -rhs)
-        Sz, Rz = sol[:, : len(X)], sol[:, len(X):]
+        # first order: z' = -Czz^-1 (Czx x' + Kz q) + Czz^-1 Fz u
+        cols = list(range(F.cols))
+        rhs = (-C.extract(Z, X)).row_join(-K.extract(Z, every)).row_join(F.extract(Z, cols))
+        sol = solve_blockwise(Czz, rhs)
+        Sz, Rz = sol[:, : len(X)], sol[:, len(X): len(X) + M.rows]
+        Bz = sol[:, len(X) + M.rows:]
         R, S = sp.zeros(M.rows, M.rows), sp.zeros(M.rows, len(X))
         for k, i in enumerate(X):
             S[i, k] = 1
+        Fq = sp.zeros(M.rows, F.cols) if forced else None
         for k, i in enumerate(Z):
             R[i, :] = Rz[k, :]
             S[i, :] = Sz[k, :]
+            if Fq is not None:
+                Fq[i, :] = Bz[k, :]
         Cxz = C.extract(X, Z)
+        Fx = F.extract(X, cols)  # the x rows feel Cxz z', whose input part moves to F
         return ReducedEquations(
             coordinates=list(names), speeds=[f"{names[i]}_dot" for i in X],
             M=M.extract(X, X), C=C.extract(X, X) + product(Cxz, Sz),
             K=K.extract(X, every) + product(Cxz, Rz),
-            F=F.extract(X, list(range(F.cols))), G=G.extract(X, list(range(G.cols))),
-            R=R, S=S, P=sp.eye(M.rows))
+            F=Fx - product(Cxz, Bz) if forced else Fx, G=G.extract(X, list(range(G.cols))),
+            R=R, S=S, P=sp.eye(M.rows), Fq=Fq)
     if generic_zero(C.extract(Z, every)) and generic_zero(C.extract(every, Z)):
         Kzz = K.extract(Z, Z)
         if GenericMatrix(Kzz).rank() < len(Z):
@@ -151,5 +159,75 @@ def eliminate_massless(eqs: ReducedEquations, nonholonomic: bool, body_of: Calla
             M=product(P.T, M, P), C=product(P.T, C, P), K=product(P.T, K, P),
             F=Fx, G=product(P.T, G),
             R=sp.zeros(len(X), len(X)), S=sp.eye(len(X)), P=P, H=H if forced else None)
-    raise ModelError(None, f"the massless coordinate(s) {label} are damped in some directions "
-                           "only: not supported; give them mass, or damping in every direction")
+    split = _split_quasi_static(eqs, Z, X)
+    if split is None:
+        raise ModelError(None, f"the massless coordinate(s) {label} are damped in some "
+                               "directions only, and their damping does not separate a "
+                               "quasi-static part: not supported; give them mass, or damping "
+                               "in every direction")
+    reduced, P, H = split
+    inner = eliminate_massless(reduced, nonholonomic, body_of)
+    if inner is None or inner.condensed:
+        raise ModelError(None, f"the massless coordinate(s) {label}: no first-order part "
+                               "after the quasi-static one (not supported)")
+    return ReducedEquations(inner.coordinates, inner.speeds, inner.M, inner.C, inner.K,
+                            inner.F, inner.G, inner.R, inner.S, P, H, inner.Fq)
+
+
+def _split_quasi_static(eqs: ReducedEquations, Z: list[int], X: list[int]
+                        ) -> tuple[ReducedEquations, sp.Matrix, sp.Matrix | None] | None:
+    """Massless coordinates damped in some directions only: condense the undamped ones.
+
+    ``N`` spans the motions of the massless coordinates that no damper feels
+    (``C N = 0``, ``N^T C = 0``); along them the equations are static,
+    ``N^T (K q_all - F u) = 0``.  With ``q_all = P0 q + N w`` (``q`` all coordinates
+    but ``d = dim N`` massless ones, ``Zs``, where ``N`` is normalized to ``I``),
+    ``w = (N^T K N)^-1 N^T (F u - K P0 q)``, so ``q_all = P q + H u``; the rows of
+    ``Zs`` follow from the static ones and the others', which are kept (``M N = 0``
+    and ``C N = 0``: no input rate appears).  Returns the kept equations (their
+    massless coordinates now all damped), ``P`` and ``H`` (None without input), or
+    None when the damping does not separate such directions.
+    """
+    M, C, K, F, G, names = eqs.M, eqs.C, eqs.K, eqs.F, eqs.G, eqs.coordinates
+    n = M.rows
+    null = C.extract(list(range(n)), Z).nullspace()
+    if not null:
+        return None
+    Nz = sp.Matrix.hstack(*null)
+    d = Nz.cols
+    for Zs_local in _subsets(len(Z), d):
+        block = Nz.extract(Zs_local, list(range(d)))
+        if GenericMatrix(block).rank() == d:
+            break
+    else:
+        return None
+    Nz = product(Nz, block.inv())
+    N = sp.zeros(n, d)
+    for k, i in enumerate(Z):
+        N[i, :] = Nz[k, :]
+    if not generic_zero(product(N.T, C)):
+        return None
+    Zs = [Z[k] for k in Zs_local]
+    kept = [i for i in range(n) if i not in Zs]
+    P0 = sp.zeros(n, len(kept))
+    for k, i in enumerate(kept):
+        P0[i, k] = 1
+    NtK = product(N.T, K)
+    W = solve_blockwise(product(NtK, N), (-product(NtK, P0)).row_join(product(N.T, F)))
+    P = P0 + product(N, W[:, : len(kept)])
+    Hw = product(N, W[:, len(kept):])
+    forced = not generic_zero(Hw)
+    cols = list(range(F.cols))
+    reduced = ReducedEquations.holonomic(
+        [names[i] for i in kept], M.extract(kept, kept), C.extract(kept, kept),
+        product(K.extract(kept, list(range(n))), P),
+        F.extract(kept, cols) - product(K.extract(kept, list(range(n))), Hw),
+        G.extract(kept, list(range(G.cols))))
+    return reduced, P, Hw if forced else None
+
+
+def _subsets(n: int, d: int) -> Iterator[list[int]]:
+    """Index subsets of size ``d`` of ``range(n)``, the last indices first."""
+    from itertools import combinations
+
+    return (list(c) for c in combinations(reversed(range(n)), d))
