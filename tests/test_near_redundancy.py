@@ -134,3 +134,24 @@ def test_four_bar_with_rounded_geometry():
     assert len(exact.coordinates) == len(rounded.coordinates) == 1
     np.testing.assert_allclose(rounded.compile().eigenvalues(), exact.compile().eigenvalues(),
                                rtol=1e-4)
+
+
+def test_float_path_refuses_and_accepts_alike():
+    """The float path (:func:`symeom.derive_numeric`) decides ranks to 1e-9, so rounded
+    axes are independent there too: it must refuse them with the same message, and
+    under least norm give the same hinge as the exact path."""
+    with pytest.raises(RedundantConstraintError,
+                       match=r"nearly redundant constraints: 'lower bearing', 'upper bearing'"):
+        symeom.derive_numeric(door(rounded=True))
+    with pytest.raises(RedundantConstraintError, match=r"nearly redundant constraints: .*'hinge"):
+        symeom.derive_numeric(four_bar(rounded=True, redundant="error"))
+    with pytest.warns(ModelWarning, match=r"'upper bearing'.*to within rounding"):
+        eqs = symeom.derive_numeric(door(rounded=True, redundant="least_norm"))
+    assert len(eqs.coordinates) == 1
+    np.testing.assert_allclose(eqs.compile().eigenvalues(), _door_roots(), rtol=1e-5)
+    with pytest.warns(ModelWarning, match="to within rounding"):
+        rounded = symeom.derive_numeric(four_bar(rounded=True))
+    with pytest.warns(ModelWarning):
+        exact = symeom.derive(four_bar(rounded=False))
+    np.testing.assert_allclose(rounded.compile().eigenvalues(), exact.compile().eigenvalues(),
+                               rtol=1e-4)

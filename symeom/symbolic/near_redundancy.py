@@ -18,11 +18,13 @@ every root, not just a digit.
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
-__all__ = ["NEAR_RTOL", "NearRedundancy", "near_dependent_rows"]
+from ..errors import RedundantConstraintError
+
+__all__ = ["NEAR_RTOL", "NearRedundancy", "near_dependent_rows", "near_redundancy_names"]
 
 #: Singular values below this fraction of the largest mark near redundancy.  Hard points
 #: rounded to 1 um (0.01 mm) over bearings 0.1 m apart tilt an axis by up to 1e-5 (1e-4);
@@ -83,3 +85,31 @@ def near_dependent_rows(values: np.ndarray) -> NearRedundancy | None:
         if i not in dependent:
             dependent.append(i)
     return NearRedundancy(dependent, involved, float(s[-1] / s[0]))
+
+
+def near_redundancy_names(system: Any, near: NearRedundancy, owners: list) -> list[str]:
+    """The names of the constraints of a near redundancy, or its refusal.
+
+    ``owners[i]`` is the (placed constraint, row) of row ``i`` of the rows given to
+    :func:`near_dependent_rows`.  Refused (:class:`~symeom.errors.RedundantConstraintError`)
+    unless ``system`` declares ``redundant_constraints="least_norm"``, which takes them as
+    redundant; the exact and the float path share this rule and its message."""
+    names: list[str] = []
+    for i in near.involved:
+        if owners[i][0].name not in names:
+            names.append(owners[i][0].name)
+    if system.redundant_constraints == "least_norm":
+        return names
+    lost = len(near.dependent)
+    raise RedundantConstraintError(
+        names[0] if len(names) == 1 else None,
+        f"nearly redundant constraints: {', '.join(map(repr, names))} are independent only "
+        f"by {near.ratio:.2g} (the smallest singular value of their rows over the largest, "
+        f"below {NEAR_RTOL:g}), so together they remove {lost} degree(s) of freedom that "
+        "exactly redundant constraints would leave free (two bearings meant to share an axis "
+        "whose rounded directions differ lock the hinge). If they are meant to be redundant, "
+        "give the axes and points exactly (integers, rationals, sympy.sqrt or symbols) and "
+        "declare redundant_constraints='least_norm', or declare it as they are (rows within "
+        f"{NEAR_RTOL:g} are then taken as redundant); if the geometry is meant to be this "
+        "close to a singular position, move it away: linearized about it, the motion ratios "
+        "are of the order of the inverse of that ratio")

@@ -42,7 +42,7 @@ from .assembly import Assembly, Placed, signal_name
 from .blocks import ReducedRows
 from .generic import GenericMatrix
 from .linalg import UnionFind, product, solve_exact, solve_sparse
-from .near_redundancy import NEAR_RTOL, NearRedundancy, near_dependent_rows
+from .near_redundancy import near_dependent_rows, near_redundancy_names
 
 CoordinateSpec = str | tuple[str, dict]
 
@@ -175,7 +175,7 @@ def partition(asm: Assembly, preference: list[int], chosen: Sequence[CoordinateS
             keep, drop = gm.independent_rows()
             near = near_dependent_rows(gm.values()[keep])
             if near is not None:
-                near_names += _near_names(asm, near, [owners[r] for r in keep])
+                near_names += near_redundancy_names(asm.system, near, [owners[r] for r in keep])
                 drop = sorted(drop + [keep[i] for i in near.dependent])
                 keep = [r for r in keep if r not in drop]
             for r in drop:
@@ -330,30 +330,6 @@ def joint_coordinates(asm: Assembly, preference: list[int]) -> list[CoordinateSp
                 rows = trial
                 chosen.append((order, spec))
     return [spec for _, spec in sorted(chosen, key=lambda t: t[0])]
-
-
-def _near_names(asm: Assembly, near: NearRedundancy, owners: list) -> list[str]:
-    """The constraints of a near redundancy (refused unless the system declares
-    ``redundant_constraints="least_norm"``, which takes them as redundant)."""
-    names: list[str] = []
-    for i in near.involved:
-        if owners[i][0].name not in names:
-            names.append(owners[i][0].name)
-    if asm.system.redundant_constraints == "least_norm":
-        return names
-    lost = len(near.dependent)
-    raise RedundantConstraintError(
-        names[0] if len(names) == 1 else None,
-        f"nearly redundant constraints: {', '.join(map(repr, names))} are independent only "
-        f"by {near.ratio:.2g} (the smallest singular value of their rows over the largest, "
-        f"below {NEAR_RTOL:g}), so together they remove {lost} degree(s) of freedom that "
-        "exactly redundant constraints would leave free (two bearings meant to share an axis "
-        "whose rounded directions differ lock the hinge). If they are meant to be redundant, "
-        "give the axes and points exactly (integers, rationals, sympy.sqrt or symbols) and "
-        "declare redundant_constraints='least_norm', or declare it as they are (rows within "
-        f"{NEAR_RTOL:g} are then taken as redundant); if the geometry is meant to be this "
-        "close to a singular position, move it away: linearized about it, the motion ratios "
-        "are of the order of the inverse of that ratio")
 
 
 def _group_rows(cons: list[Placed[Constraint]], bodies: list[int]) -> tuple[sp.Matrix, list]:

@@ -25,6 +25,7 @@ from ...errors import (
     RedundantConstraintError,
 )
 from ...symbolic.linalg import UnionFind
+from ...symbolic.near_redundancy import near_dependent_rows, near_redundancy_names
 from ...symbolic.reduction import (
     CoordinateSpec,
     _spec_coords,
@@ -76,6 +77,12 @@ def float_partition(fa: Any, preference: list[int], chosen: Sequence[CoordinateS
     J = np.vstack([c.rows for c in fa.constraints]) if fa.constraints else np.zeros((0, n))
     owners = [(c.placed, r) for c in fa.constraints for r in range(c.rows.shape[0])]
     keep, drop = independent_rows(J) if J.shape[0] else ([], [])
+    near = near_dependent_rows(J[keep]) if keep else None
+    near_names: list[str] = []
+    if near is not None:  # independent only to within rounding: refused, or least norm
+        near_names = near_redundancy_names(asm.system, near, [owners[r] for r in keep])
+        drop = sorted(drop + [keep[i] for i in near.dependent])
+        keep = [r for r in keep if r not in drop]
     dropped = [owners[r] for r in drop]
     redundant = list(dict.fromkeys(owners[r][0].name for r in drop))
     J = J[keep]
@@ -102,11 +109,13 @@ def float_partition(fa: Any, preference: list[int], chosen: Sequence[CoordinateS
             raise RedundantConstraintError(
                 redundant[0] if len(redundant) == 1 else None,
                 redundancy_message(redundant, len(dropped), "constraints"))
+        within = (f" ({', '.join(map(repr, near_names))} only to within rounding: their "
+                  "geometry is not exactly redundant, taken as meant)" if near_names else "")
         warnings.warn(
             f"{asm.system.name}: redundant constraints accepted as declared "
             f"(redundant_constraints='least_norm'): {', '.join(map(repr, redundant))} "
-            f"repeat(s) what the others impose ({len(dropped)} dependent row(s)); the "
-            "reactions are shared by least norm", ModelWarning, stacklevel=4)
+            f"repeat(s) what the others impose ({len(dropped)} dependent row(s)){within}; "
+            "the reactions are shared by least norm", ModelWarning, stacklevel=4)
     return FloatPartition(q_names, T, [members[g] for g in sorted(members)]), dropped
 
 
