@@ -56,3 +56,63 @@ def test_a_positional_option_is_refused():
         analysis.stability_margin(sys, 1e-8)
     assert float(analysis.stability_margin(sys, zero_tol=1e-8)) == pytest.approx(-1.0)
     assert float(analysis.stability_margin(sys)) == pytest.approx(1e-10, rel=1e-6)
+
+
+# --- model parameters in params=, apart from the options -------------------------------
+
+from symeom import ParameterError  # noqa: E402
+from symeom.analysis._testing import FakeOscillator  # noqa: E402
+from symeom.parameters import Parameter  # noqa: E402
+
+
+class _OscillatorWithZeroTol(FakeOscillator):
+    """The oscillator with one more (unused) model parameter named like the option
+    ``zero_tol`` of :func:`symeom.analysis.stability_margin`."""
+
+    parameters = [*FakeOscillator.parameters, Parameter("zero_tol", 0.0, "", "a clash")]
+
+
+@pytest.mark.parametrize(("name", "sig"), list(_functions_with_parameters()),
+                         ids=[n for n, _ in _functions_with_parameters()])
+def test_every_function_with_model_parameters_takes_params(name, sig):
+    p = sig.parameters.get("params")
+    assert p is not None and p.kind is p.KEYWORD_ONLY and p.default is None, name
+
+
+def test_params_equals_the_keywords():
+    """``m x'' + c x' + k x = k u`` with m = 1, c = 0.4, k = 9: s = -0.2 +- j sqrt(9 - 0.04)
+    (by hand), the same through params= and through keywords."""
+    osc = FakeOscillator()
+    by_params = analysis.modal_table(osc, params={"k": 9.0})
+    by_keywords = analysis.modal_table(osc, k=9.0)
+    assert by_params.params == by_keywords.params == {"k": 9.0}
+    s = complex(by_params.eigenvalues[0])
+    assert s.real == pytest.approx(-0.2) and abs(s.imag) == pytest.approx((9 - 0.04) ** 0.5)
+    assert analysis.stability_margin(osc, params={"c": 0.0}) == pytest.approx(0.0, abs=1e-12)
+    # both forms together, each name once
+    assert analysis.stability_margin(osc, params={"c": 2.0}, k=1.0) == pytest.approx(-1.0)
+
+
+def test_a_parameter_named_like_an_option_must_go_in_params():
+    """Python binds ``zero_tol=`` to the option, so setting it for a model with a parameter
+    of that name is refused in the keyword form, naming both; with params= each is what it
+    says.  Roots -0.2 +- j sqrt(4 - 0.04) (c = 0.4, k = 4, by hand): margin -0.2."""
+    osc = _OscillatorWithZeroTol()
+    with pytest.raises(ParameterError, match=r"'zero_tol' is both a model parameter and an "
+                                             r"option of stability_margin\(\).*params="):
+        analysis.stability_margin(osc, zero_tol=1.0, c=0.4)
+    # the option at its default: nothing is ambiguous (the parameter keeps its default)
+    assert analysis.stability_margin(osc) == pytest.approx(-0.2)
+    assert analysis.stability_margin(osc, params={"zero_tol": 7.0}) == pytest.approx(-0.2)
+    # the option ignores |s| <= 1: no root is ignored (|s| = 2); <= 3: every root is
+    assert analysis.stability_margin(osc, zero_tol=1.0, params={}) == pytest.approx(-0.2)
+    assert analysis.stability_margin(osc, zero_tol=3.0, params={"zero_tol": 1.0}) \
+        == analysis.stability_margin(FakeOscillator(), zero_tol=3.0)
+
+
+def test_params_is_checked():
+    osc = FakeOscillator()
+    with pytest.raises(ParameterError, match="both in params= and as keywords"):
+        analysis.modal_table(osc, params={"k": 9.0}, k=4.0)
+    with pytest.raises(ParameterError, match="must be a mapping"):
+        analysis.modal_table(osc, params=[("k", 9.0)])

@@ -20,20 +20,84 @@ evaluate are NaN (the model warns); the functions carry them through as NaN.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from ..errors import NonFiniteError, UnknownSignalError
+from ..errors import NonFiniteError, ParameterError, UnknownSignalError
 
 __all__ = [
-    "LinearSystem", "as_linear_system", "finite_array", "is_compiled_model", "linear_system",
-    "resolve_indices",
-    "state_matrix",
+    "LinearSystem", "analysis_options", "as_linear_system", "finite_array", "is_compiled_model",
+    "linear_system", "model_parameters", "resolve_indices", "state_matrix",
 ]
+
+
+@functools.cache
+def analysis_options(function: Callable[..., Any]) -> dict[str, Any]:
+    """The options of an analysis function, with their defaults: its keyword-only
+    parameters (``params`` not counted)."""
+    return {p.name: p.default for p in inspect.signature(function).parameters.values()
+            if p.kind is p.KEYWORD_ONLY and p.name != "params"}
+
+
+def _differs(value: Any, default: Any) -> bool:
+    """True unless ``value`` is ``default`` (or equal to it as a plain value)."""
+    if value is default:
+        return False
+    try:
+        return not bool(value == default)
+    except (TypeError, ValueError):  # an array compared elementwise
+        return True
+
+
+def model_parameters(function: Callable[..., Any], model: Any,
+                     params: Mapping[str, Any] | None, kwargs: Mapping[str, Any],
+                     given: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The model parameter values an analysis function was given, options kept apart.
+
+    Model parameters go in ``params=`` (a mapping, as in python-control's
+    ``input_output_response``); as plain keywords (``**kwargs``) they still work.  A
+    keyword that names both one of ``function``'s options and a parameter of ``model``
+    is bound by Python to the option: in the keyword form such a call is refused, naming
+    both, when the option is given a value other than its default (``given``: the
+    function's arguments, ``locals()`` at its start), so that the parameter goes in
+    ``params=`` and the option stays an option.
+
+    Raises
+    ------
+    ParameterError
+        ``params`` is not a mapping with string keys, a name is given both in ``params``
+        and as a keyword, or (keyword form) an option is set whose name is also a
+        parameter of the model.
+    """
+    where = f"{getattr(function, '__name__', 'analysis')}()"
+    if params is not None and not (isinstance(params, Mapping)
+                                   and all(isinstance(k, str) for k in params)):
+        raise ParameterError(None, f"{where}: params must be a mapping of parameter names to "
+                                   f"values, got {type(params).__name__}")
+    if params is None:
+        options = analysis_options(function)
+        model_names = {str(getattr(p, "name", p)) for p in getattr(model, "parameters", ())}
+        clash = sorted(n for n in options.keys() & model_names
+                       if given is not None and n in given and _differs(given[n], options[n]))
+        if clash:
+            listed = ", ".join(repr(n) for n in clash)
+            raise ParameterError(
+                getattr(model, "name", None),
+                f"{listed} is both a model parameter and an option of {where}: the keyword "
+                f"sets the option; pass the model parameters as params={{{clash[0]!r}: ...}} "
+                "(and the option as a keyword)")
+        return dict(kwargs)
+    both = sorted(set(params) & set(kwargs))
+    if both:
+        raise ParameterError(None, f"{where}: parameter(s) {', '.join(both)} given both in "
+                                   "params= and as keywords; give each once")
+    return {**params, **kwargs}
 
 
 def is_compiled_model(obj: Any) -> bool:
@@ -166,15 +230,18 @@ def _labels(obj: Any, attr: str, n: int, prefix: str) -> list[str]:
     return [str(s) for s in names]
 
 
-def as_linear_system(sys: Any, **params: Any) -> LinearSystem:
+def as_linear_system(sys: Any, *, params: Mapping[str, Any] | None = None,
+                     **kwargs: Any) -> LinearSystem:
     """Convert a StateSpace, compiled model or ``(A, B, C, D)`` tuple to :class:`LinearSystem`.
 
     Parameters
     ----------
     sys : control.StateSpace, compiled model or tuple
         The system.  Parameter values ``params`` are only allowed for compiled models.
-    **params
+    params : mapping, optional
         Parameter values forwarded to ``sys.state_space``.
+    **kwargs
+        Parameter values as keywords (as ``params``).
 
     Returns
     -------
@@ -187,6 +254,7 @@ def as_linear_system(sys: Any, **params: Any) -> LinearSystem:
     >>> lin.A.shape
     (1, 1)
     """
+    params = model_parameters(as_linear_system, sys, params, kwargs, locals())
     if _is_statespace(sys):
         if params:
             raise TypeError(
@@ -243,40 +311,50 @@ def linear_system(
     sys: Any,
     inputs: Sequence[str | int] | str | int | None = None,
     outputs: Sequence[str | int] | str | int | None = None,
-    **params: Any,
+    *,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> LinearSystem:
     """:func:`as_linear_system` of the chosen inputs and outputs only.
 
     A compiled model with ``subsystem`` (symeom's numeric models) evaluates just those
     rows and columns, so an output that is not finite at these parameter values (an angle
-    of attack ``w / u`` at ``u = 0``, say) does not prevent the others.
+    of attack ``w / u`` at ``u = 0``, say) does not prevent the others.  Model parameters
+    go in ``params`` (or as keywords, see :func:`model_parameters`).
     """
+    params = model_parameters(linear_system, sys, params, kwargs, locals())
     if is_compiled_model(sys) and hasattr(sys, "subsystem") and (
         inputs is not None or outputs is not None
     ):
         iu = None if inputs is None else resolve_indices(inputs, list(sys.inputs), "input")
         iy = None if outputs is None else resolve_indices(outputs, list(sys.outputs), "output")
-        return as_linear_system(sys.subsystem(iu, iy), **params)
-    return as_linear_system(sys, **params).select(inputs, outputs)
+        return as_linear_system(sys.subsystem(iu, iy), params=params)
+    return as_linear_system(sys, params=params).select(inputs, outputs)
 
 
-def state_matrix(sys: Any, **params: Any) -> np.ndarray:
+def state_matrix(sys: Any, *, params: Mapping[str, Any] | None = None,
+                 **kwargs: Any) -> np.ndarray:
     """The state matrix ``A`` only (shape ``S + (n, n)``); for symeom's compiled models
-    without evaluating the output matrices (which ``A`` does not need)."""
+    without evaluating the output matrices (which ``A`` does not need).  Model parameters
+    go in ``params`` (or as keywords)."""
+    params = model_parameters(state_matrix, sys, params, kwargs, locals())
     if is_compiled_model(sys) and hasattr(sys, "subsystem"):
         return np.asarray(sys.subsystem([], []).state_space(**params).A)
-    return as_linear_system(sys, **params).A
+    return as_linear_system(sys, params=params).A
 
 
-def batched_eigvals(sys: Any, **params: Any) -> np.ndarray:
+def batched_eigvals(sys: Any, *, params: Mapping[str, Any] | None = None,
+                    **kwargs: Any) -> np.ndarray:
     """Eigenvalues, shape ``S + (n,)``, using ``sys.eigenvalues`` when the model has it.
 
     Points of a batch where ``A`` cannot be formed are NaN (the compiled model warns);
-    only ``A`` is needed, not the output matrices.
+    only ``A`` is needed, not the output matrices.  Model parameters go in ``params``
+    (or as keywords).
     """
+    params = model_parameters(batched_eigvals, sys, params, kwargs, locals())
     if is_compiled_model(sys) and hasattr(sys, "eigenvalues"):
         return np.asarray(sys.eigenvalues(**params))
-    return finite_eigvals(state_matrix(sys, **params))
+    return finite_eigvals(state_matrix(sys, params=params))
 
 
 def finite_eigvals(A: np.ndarray) -> np.ndarray:

@@ -11,13 +11,16 @@ the rotation centres (:mod:`symeom.analysis.screw`) and the mode animations need
 from __future__ import annotations
 
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import sympy as sp
 
 from ..errors import ModelError, ModelWarning
 from ..parameters import to_sympy
+from ._core import model_parameters
 from .modal import modal_order
 
 __all__ = ["BodyModes", "body_mode_motions"]
@@ -58,7 +61,7 @@ def _values(eqs, params: dict) -> dict:
     return out
 
 
-def body_maps(eqs, coordinates=None, **params: float
+def body_maps(eqs, coordinates=None, *, params: Mapping[str, Any] | None = None, **kwargs: float
               ) -> tuple[list[str], np.ndarray, np.ndarray]:
     """``(bodies, locations, T)`` with ``T`` of shape (nbodies, 6, nq) at ``params``.
 
@@ -72,6 +75,7 @@ def body_maps(eqs, coordinates=None, **params: float
         (chosen coordinates or condensed massless coordinates): their map to the
         bodies is not kept.
     """
+    params = model_parameters(body_maps, eqs, params, kwargs, locals())
     from ..symbolic.assembly import assemble
     from ..symbolic.reduction import default_preference, partition
 
@@ -101,7 +105,8 @@ def body_maps(eqs, coordinates=None, **params: float
     return names, locs, T
 
 
-def body_mode_motions(eqs, compiled=None, coordinates=None, **params: float) -> BodyModes:
+def body_mode_motions(eqs, compiled=None, coordinates=None, *,
+                      params: Mapping[str, Any] | None = None, **kwargs: float) -> BodyModes:
     """Every body's motion in every mode of ``eqs`` at ``params``.
 
     Parameters
@@ -112,15 +117,19 @@ def body_mode_motions(eqs, compiled=None, coordinates=None, **params: float) -> 
         ``eqs.compile()`` (compiled again when not given).
     coordinates : list, optional
         The coordinate specs of the derivation (see :func:`body_maps`).
-    **params
+    params : mapping, optional
         Parameter values (the others at their defaults).
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
     BodyModes
     """
+    params = model_parameters(body_mode_motions, eqs, params, kwargs, locals())
     compiled = eqs.compile() if compiled is None else compiled
-    names, locs, T = body_maps(eqs, coordinates, **params)
+    names, locs, T = body_maps(eqs, coordinates, params=params)
     A = np.asarray(compiled.state_space(**params).A, dtype=float)
     lam, V = np.linalg.eig(A)
     order = modal_order(lam)

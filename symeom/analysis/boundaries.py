@@ -17,12 +17,15 @@ their positive real roots are the candidate critical speeds.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
+
+from ._core import model_parameters
 
 __all__ = [
     "CriticalSpeedCurve", "StabilityBoundaries", "critical_speed_curve", "stability_boundaries",
@@ -204,7 +207,9 @@ class CriticalSpeedCurve:
 
 
 def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
-                         high: float = 300.0, **path: Any) -> CriticalSpeedCurve:
+                         high: float = 300.0,
+                         params: Mapping[str, Any] | None = None, **kwargs: Any
+                         ) -> CriticalSpeedCurve:
     """Maximum safe (critical) speed along a path of parameter values.
 
     Parameters
@@ -213,8 +218,11 @@ def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
     speed : str, default "u"
     low, high : float
         Speed range searched [m/s].
-    **path
+    params : mapping, optional
         Parameter values: 1-D arrays of one common length (the path), or scalars.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -230,6 +238,7 @@ def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
     >>> bool(curve.speed_m_s[1] > curve.speed_m_s[0])
     True
     """
+    path = model_parameters(critical_speed_curve, compiled, params, kwargs, locals())
     from .stability import critical_speed
 
     arrays = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in path.items()}

@@ -14,12 +14,13 @@ continuous there (a tracking swap would show as a jump).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ._core import state_matrix
+from ._core import model_parameters, state_matrix
 from .deflation import nonzero_roots
 from .sweep import track_eigenvalues
 
@@ -83,7 +84,8 @@ def _roots_on_grid(A: np.ndarray) -> np.ndarray:
     return out
 
 
-def tracked_roots(compiled: Any, parameter: str, values: Any, **fixed: Any) -> np.ndarray:
+def tracked_roots(compiled: Any, parameter: str, values: Any, *,
+                  params: Mapping[str, Any] | None = None, **kwargs: Any) -> np.ndarray:
     """Non-zero roots over the grid (structural zero roots deflated), tracked mode by mode.
 
     Returns
@@ -91,8 +93,9 @@ def tracked_roots(compiled: Any, parameter: str, values: Any, **fixed: Any) -> n
     ndarray, shape (n_points, m), complex
         NaN rows where a point has another number of zero roots than most.
     """
+    fixed = model_parameters(tracked_roots, compiled, params, kwargs, locals())
     x = np.asarray(values, dtype=float).ravel()
-    A = np.asarray(state_matrix(compiled, **fixed, **{parameter: x}))
+    A = np.asarray(state_matrix(compiled, params={**fixed, parameter: x}))
     return track_eigenvalues(_roots_on_grid(A), axis=0)
 
 
@@ -103,7 +106,7 @@ def _sign(s: np.ndarray, neutral: float) -> np.ndarray:
 
 def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: float = 1e-9,
                         xtol: float = 1e-12, tracked: np.ndarray | None = None,
-                        **fixed: Any) -> list[Crossing]:
+                        params: Mapping[str, Any] | None = None, **kwargs: Any) -> list[Crossing]:
     """Every stability crossing of ``compiled`` along ``parameter``.
 
     Parameters
@@ -123,8 +126,11 @@ def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: 
     tracked : ndarray, optional
         The grid's non-zero roots tracked mode by mode (:func:`tracked_roots`), when
         already computed.
-    **fixed
+    params : mapping, optional
         Scalar values of the other parameters.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -140,17 +146,19 @@ def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: 
     ...                                                 np.linspace(-1, 1, 5))]
     [0.0]
     """
+    fixed = model_parameters(stability_crossings, compiled, params, kwargs, locals())
     x = np.asarray(values, dtype=float).ravel()
     if x.size < 2 or np.any(np.diff(x) <= 0):
         raise ValueError(f"the values of {parameter!r} must ascend and be at least two")
     if tracked is None:
-        tracked = tracked_roots(compiled, parameter, x, **fixed)
+        tracked = tracked_roots(compiled, parameter, x, params=fixed)
     signs = _sign(tracked, neutral)
 
     m = tracked.shape[1]
 
     def nearest(xv: float, guess: complex) -> complex:
-        s = nonzero_roots(np.asarray(state_matrix(compiled, **fixed, **{parameter: float(xv)})))
+        at = {**fixed, parameter: float(xv)}
+        s = nonzero_roots(np.asarray(state_matrix(compiled, params=at)))
         if s.size < m:  # the root is so near zero here that the rank tests count it there
             return None
         return complex(s[np.argmin(np.abs(s - guess))]) if s.size else complex(np.nan)

@@ -19,13 +19,14 @@ by the rank tests of :func:`~symeom.analysis.stability.structural_zero_roots`.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 from scipy.linalg import null_space
 
 from ..errors import ModelError
-from ._core import linear_system
+from ._core import linear_system, model_parameters
 
 __all__ = ["nonzero_roots", "steady_state_gain", "zero_subspace"]
 
@@ -89,7 +90,8 @@ def nonzero_roots(A: np.ndarray, rtol: float = 1e-11) -> np.ndarray:
     return np.linalg.eigvals(W.T @ a @ W).astype(complex)
 
 
-def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8, **params: Any
+def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8,
+                      params: Mapping[str, Any] | None = None, **kwargs: Any
                       ) -> np.ndarray:
     """Steady-state gain (outputs x inputs), structural zero roots removed when they
     do not reach the outputs (EoM: the gain of the minimal realization).
@@ -99,8 +101,11 @@ def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8, **params: Any
     sys_or_compiled : control.StateSpace or compiled model
     rtol : float
         A Markov parameter ``C_N A_N^j B_N`` below ``rtol (|C| |B| + |D|)`` is zero.
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Raises
     ------
@@ -116,7 +121,8 @@ def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8, **params: Any
     >>> steady_state_gain(sys).tolist()
     [[0.5]]
     """
-    lin = linear_system(sys_or_compiled, None, None, **params)
+    params = model_parameters(steady_state_gain, sys_or_compiled, params, kwargs, locals())
+    lin = linear_system(sys_or_compiled, None, None, params=params)
     A, B, C, D = (np.asarray(m, dtype=float) for m in (lin.A, lin.B, lin.C, lin.D))
     T, A_N, A_R, z = _split(A)
     Bt = np.linalg.solve(T, B)

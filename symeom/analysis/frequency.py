@@ -9,7 +9,7 @@ diagonalisable with a well-conditioned eigenvector matrix ``V`` the modal form
 from __future__ import annotations
 
 import html
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -20,6 +20,7 @@ from ._core import (
     finite_array,
     finite_eigvals,
     linear_system,
+    model_parameters,
     resolve_indices,
 )
 
@@ -338,7 +339,8 @@ def frequency_response(
     *,
     frequency_hz: Any = None,
     method: str = "auto",
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> FrequencyResponse:
     """Frequency response ``G(jω) = C (jωI - A)^-1 B + D`` of all input/output pairs.
 
@@ -354,9 +356,12 @@ def frequency_response(
         Frequencies [Hz] (instead of ``omega_rad_s``).
     method : {"auto", "modal", "solve"}
         See :func:`evaluate_transfer`.
-    **params
+    params : mapping, optional
         Parameter values of a compiled model; arrays broadcast and give a response of
         shape ``S + (ny, nu, nf)``.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -372,7 +377,8 @@ def frequency_response(
     >>> round(float(fr.magnitude[0, 0, 0]), 12), round(float(fr.phase_deg[0, 0, 0]), 9)
     (5.0, -90.0)
     """
-    lin = linear_system(sys_or_compiled, inputs, outputs, **params)
+    params = model_parameters(frequency_response, sys_or_compiled, params, kwargs, locals())
+    lin = linear_system(sys_or_compiled, inputs, outputs, params=params)
     omega = _omega(lin, omega_rad_s, frequency_hz)
     G = evaluate_transfer(lin.A, lin.B, lin.C, lin.D, 1j * omega, method=method)
     return FrequencyResponse(omega, G, lin.inputs, lin.outputs, dict(params))
@@ -398,7 +404,8 @@ def wheelbase_filter(
     *,
     name: str | None = None,
     frequency_hz: Any = None,
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> FrequencyResponse:
     """Combine front and rear road inputs into one with the wheelbase delay (thesis 4.3.1).
 
@@ -425,8 +432,11 @@ def wheelbase_filter(
     name : str, optional
         Name of the combined input (default: the front input's name, like EoM's
         ``input_delay!``).
-    **params
+    params : mapping, optional
         Parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -446,6 +456,7 @@ def wheelbase_filter(
     >>> bool(abs(fr.response[0, 0, 0]) < 1e-12)
     True
     """
+    params = model_parameters(wheelbase_filter, response_or_sys, params, kwargs, locals())
     if u_m_s <= 0:
         raise ValueError("u_m_s must be positive")
     if isinstance(response_or_sys, FrequencyResponse):
@@ -453,7 +464,8 @@ def wheelbase_filter(
             raise TypeError("frequencies/parameters cannot be given with a FrequencyResponse")
         fr = response_or_sys
     else:
-        fr = frequency_response(response_or_sys, omega_rad_s, frequency_hz=frequency_hz, **params)
+        fr = frequency_response(response_or_sys, omega_rad_s, frequency_hz=frequency_hz,
+                                params=params)
     jf = resolve_indices(front_input, fr.inputs, "input")[0]
     jr = resolve_indices(rear_input, fr.inputs, "input")[0]
     if jf == jr:

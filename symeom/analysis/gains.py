@@ -6,14 +6,14 @@ of :func:`~.modal.modal_table`.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import scipy.linalg
 
-from ._core import as_linear_system, linear_system, resolve_indices
+from ._core import as_linear_system, linear_system, model_parameters, resolve_indices
 from .modal import IMAG_TOL, modal_order
 
 __all__ = ["ModeShapes", "dc_gain", "hankel_singular_values", "mode_shapes",
@@ -72,7 +72,8 @@ def mode_shapes(
     coordinates: Sequence[str | int] | None = None,
     *,
     imag_tol: float = IMAG_TOL,
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> ModeShapes:
     """Mode shapes on the position coordinates, largest entry scaled to 0.5 (EoM).
 
@@ -84,8 +85,11 @@ def mode_shapes(
         if there are none, the first ``n/2`` states (``n`` even) or all states (``n`` odd).
     imag_tol : float
         Real-root tolerance used for ordering.
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -103,7 +107,8 @@ def mode_shapes(
     >>> ms.coordinates, complex(ms.shapes[0, 0])
     (['x'], (0.5+0j))
     """
-    lin = linear_system(sys_or_compiled, [], [], **params)  # only A is needed
+    params = model_parameters(mode_shapes, sys_or_compiled, params, kwargs, locals())
+    lin = linear_system(sys_or_compiled, [], [], params=params)  # only A is needed
     lin.require_unbatched("mode_shapes")
     lam, V = np.linalg.eig(lin.A)
     order = modal_order(lam, imag_tol)
@@ -127,7 +132,8 @@ def dc_gain(
     outputs: Sequence[str | int] | None = None,
     *,
     rcond: float = 1e-12,
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> np.ndarray:
     """Steady-state gain matrix ``-C A^-1 B + D``.
 
@@ -138,8 +144,11 @@ def dc_gain(
         Subset (default all).
     rcond : float
         ``A`` is considered singular when ``1 / cond(A) < rcond``.
-    **params
+    params : mapping, optional
         Parameter values of a compiled model (arrays broadcast: result ``S + (ny, nu)``).
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -159,7 +168,8 @@ def dc_gain(
     >>> dc_gain(sys)
     array([[1.]])
     """
-    lin = linear_system(sys_or_compiled, inputs, outputs, **params)
+    params = model_parameters(dc_gain, sys_or_compiled, params, kwargs, locals())
+    lin = linear_system(sys_or_compiled, inputs, outputs, params=params)
     A = lin.A
     if A.shape[-1] == 0:
         return np.array(lin.D, dtype=float)
@@ -179,7 +189,8 @@ def transmission_zeros(
     outputs: Sequence[str | int] | None = None,
     *,
     max_abs: float = 1e9,
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> np.ndarray:
     """Finite transmission zeros of a square system (EoM ``analyze`` convention).
 
@@ -193,8 +204,11 @@ def transmission_zeros(
         Choose a square subsystem (default all inputs/outputs; must be square).
     max_abs : float
         Generalized eigenvalues with ``|z| >= max_abs`` count as infinite (EoM: 1e9).
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -210,7 +224,8 @@ def transmission_zeros(
     >>> np.round(transmission_zeros(sys), 12)
     array([0.+0.j])
     """
-    lin = linear_system(sys_or_compiled, inputs, outputs, **params)
+    params = model_parameters(transmission_zeros, sys_or_compiled, params, kwargs, locals())
+    lin = linear_system(sys_or_compiled, inputs, outputs, params=params)
     lin.require_unbatched("transmission_zeros")
     n, m, p = lin.A.shape[0], lin.B.shape[1], lin.C.shape[0]
     if m != p:
@@ -229,7 +244,8 @@ def transmission_zeros(
     return z[modal_order(z)]
 
 
-def hankel_singular_values(sys_or_compiled: Any, **params: Any) -> np.ndarray:
+def hankel_singular_values(sys_or_compiled: Any, *,
+                           params: Mapping[str, Any] | None = None, **kwargs: Any) -> np.ndarray:
     """Hankel singular values of a stable system, descending.
 
     Computed from the controllability and observability Gramians, the solutions of
@@ -240,8 +256,11 @@ def hankel_singular_values(sys_or_compiled: Any, **params: Any) -> np.ndarray:
     Parameters
     ----------
     sys_or_compiled : control.StateSpace or compiled model
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -260,7 +279,8 @@ def hankel_singular_values(sys_or_compiled: Any, **params: Any) -> np.ndarray:
     >>> hankel_singular_values(control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]]))
     array([0.25])
     """
-    lin = as_linear_system(sys_or_compiled, **params)
+    params = model_parameters(hankel_singular_values, sys_or_compiled, params, kwargs, locals())
+    lin = as_linear_system(sys_or_compiled, params=params)
     lin.require_unbatched("hankel_singular_values")
     A, B, C = lin.A, lin.B, lin.C
     lam = np.linalg.eigvals(A)

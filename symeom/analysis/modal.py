@@ -16,13 +16,14 @@ Conventions follow the thesis Appendix B (Tables B.1-B.4) and EoM's ``write_outp
 from __future__ import annotations
 
 import html
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ._core import state_matrix
+from ._core import model_parameters, state_matrix
 
 __all__ = [
     "ModalRow",
@@ -344,9 +345,9 @@ class ModalTable:
         return pd.DataFrame(data, index=pd.RangeIndex(1, len(self) + 1, name="num"))
 
 
-def _eigvals_unbatched(sys: Any, what: str, **params: Any) -> np.ndarray:
+def _eigvals_unbatched(sys: Any, what: str, params: Mapping[str, Any]) -> np.ndarray:
     # only A is needed: an output matrix that is not finite here does not matter
-    A = state_matrix(sys, **params)
+    A = state_matrix(sys, params=params)
     if A.ndim > 2:
         raise ValueError(
             f"{what} needs scalar parameter values; got parameter arrays giving batch "
@@ -355,7 +356,8 @@ def _eigvals_unbatched(sys: Any, what: str, **params: Any) -> np.ndarray:
     return np.linalg.eigvals(A)
 
 
-def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, **params: Any
+def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL,
+                params: Mapping[str, Any] | None = None, **kwargs: Any
                 ) -> ModalTable:
     """Eigenvalue table (thesis Tables B.1-B.4 conventions) of a linear system.
 
@@ -366,8 +368,11 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, **params: A
     imag_tol : float
         Roots with ``|Im(s)| <= imag_tol`` (default 1e-10, the thesis value) are real:
         NaN natural frequency, damping ratio and period.
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model (e.g. ``u=50``).
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -385,6 +390,7 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, **params: A
     >>> round(float(tab.zeta[0]), 12), round(float(tab.tau_s[0]), 12)
     (0.1, 5.0)
     """
-    s = _eigvals_unbatched(sys_or_compiled, "modal_table", **params)
+    params = model_parameters(modal_table, sys_or_compiled, params, kwargs, locals())
+    s = _eigvals_unbatched(sys_or_compiled, "modal_table", params)
     s = s[modal_order(s, imag_tol)]
     return ModalTable(s, dict(params), imag_tol)

@@ -26,13 +26,13 @@ the seat, so pitch and roll angular acceleration); ``Wc``: seat-back x; ``Wj``: 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ._core import is_compiled_model, resolve_indices
+from ._core import is_compiled_model, model_parameters, resolve_indices
 from .frequency import FrequencyResponse, frequency_response, wheelbase_filter
 from .road import RandomRoad, road_psd
 
@@ -256,7 +256,8 @@ def ride_rms(
     weighting: str | Callable[[np.ndarray], np.ndarray] | None = None,
     output_derivative: int = 0,
     speed: str = "u",
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> RmsResult:
     """Exact RMS of outputs on an ISO 8608 road at constant speed (frequency domain).
 
@@ -292,8 +293,11 @@ def ride_rms(
         Differentiate outputs ``r`` times (2: displacement -> acceleration).
     speed : str
         Name of the model's speed parameter.
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -318,6 +322,7 @@ def ride_rms(
     >>> round(r["theta"], 5)
     0.00547
     """
+    params = model_parameters(ride_rms, sys_or_compiled, params, kwargs, locals())
     if u_m_s <= 0:
         raise ValueError("u_m_s must be positive")
     if is_compiled_model(sys_or_compiled) and speed not in params:
@@ -333,7 +338,7 @@ def ride_rms(
             np.log10(1.0 / length), np.log10(1.0 / shortest_wavelength), n_frequencies
         )
         line_ms = None
-    fr = frequency_response(sys_or_compiled, outputs=outputs, frequency_hz=f, **params)
+    fr = frequency_response(sys_or_compiled, outputs=outputs, frequency_hz=f, params=params)
     all_inputs = fr.inputs
     sel = resolve_indices(inputs, all_inputs, "input")
     if len(sel) == 1:
@@ -371,6 +376,7 @@ def weighted_rms_acceleration(
     u_m_s: float,
     weighting: str | Callable[[np.ndarray], np.ndarray] = "Wk",
     output_derivative: int = 0,
+    params: Mapping[str, Any] | None = None,
     **kwargs: Any,
 ) -> RmsResult:
     """ISO 2631-1 frequency-weighted RMS acceleration on an ISO 8608 road.
@@ -390,9 +396,11 @@ def weighted_rms_acceleration(
         ISO 2631-1 weighting name or function of ``f`` [Hz].
     output_derivative : int
         Number of time derivatives applied to the outputs.
+    params : mapping, optional
+        Model parameters (passed to :func:`ride_rms`).
     **kwargs
-        Passed to :func:`ride_rms` (``road_class``, ``inputs``, ``wheelbase_m``, model
-        parameters, ...).
+        Passed to :func:`ride_rms` (``road_class``, ``inputs``, ``wheelbase_m``, and
+        model parameters as keywords, ...).
 
     Returns
     -------
@@ -415,5 +423,6 @@ def weighted_rms_acceleration(
         u_m_s=u_m_s,
         weighting=weighting,
         output_derivative=output_derivative,
+        params=params,
         **kwargs,
     )

@@ -2,13 +2,20 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from scipy.optimize import brentq
 
-from ._core import batched_eigvals, finite_eigvals, is_compiled_model, state_matrix
+from ._core import (
+    batched_eigvals,
+    finite_eigvals,
+    is_compiled_model,
+    model_parameters,
+    state_matrix,
+)
 from .modal import modal_order
 
 __all__ = ["CriticalSpeed", "critical_speed", "stability_margin", "structural_zero_roots"]
@@ -72,7 +79,8 @@ def structural_zero_roots(A: np.ndarray, rtol: float = 1e-11) -> np.ndarray:
     return out.reshape(A.shape[:-2])
 
 
-def stability_margin(sys_or_compiled: Any, *, zero_tol: float = 0.0, **params: Any) -> Any:
+def stability_margin(sys_or_compiled: Any, *, zero_tol: float = 0.0,
+                     params: Mapping[str, Any] | None = None, **kwargs: Any) -> Any:
     """Largest real part of the eigenvalues [rad/s] (negative: asymptotically stable).
 
     Parameters
@@ -81,8 +89,11 @@ def stability_margin(sys_or_compiled: Any, *, zero_tol: float = 0.0, **params: A
     zero_tol : float
         Eigenvalues with ``|s| <= zero_tol`` (rigid-body modes) are ignored; default 0
         ignores nothing.
-    **params
+    params : mapping, optional
         Parameter values of a compiled model; arrays broadcast (result of shape ``S``).
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -95,7 +106,8 @@ def stability_margin(sys_or_compiled: Any, *, zero_tol: float = 0.0, **params: A
     >>> stability_margin(control.ss([[0, 1], [-4, -0.4]], [[0], [1]], [[1, 0]], [[0]]))
     -0.2
     """
-    s = batched_eigvals(sys_or_compiled, **params)
+    params = model_parameters(stability_margin, sys_or_compiled, params, kwargs, locals())
+    s = batched_eigvals(sys_or_compiled, params=params)
     out = _max_real(s, zero_tol)
     return float(np.round(out, 15)) if np.ndim(out) == 0 else out
 
@@ -157,7 +169,8 @@ def critical_speed(
     tol: float = 1e-6,
     zero_tol: float = 0.0,
     structural: bool = True,
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> CriticalSpeed:
     """Smallest speed in ``[low, high]`` at which a root crosses into ``Re(s) > 0``.
 
@@ -187,8 +200,11 @@ def critical_speed(
         Also ignore roots with ``|s| <= zero_tol`` [rad/s].
     structural : bool, default True
         Ignore the structural zero roots (see above).
-    **params
+    params : mapping, optional
         Other (scalar) parameter values.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -203,6 +219,7 @@ def critical_speed(
     >>> res.kind, round(res.speed_m_s, 6), round(res.frequency_hz, 4)
     ('flutter', 40.0, 1.5915)
     """
+    params = model_parameters(critical_speed, compiled, params, kwargs, locals())
     if not is_compiled_model(compiled):
         raise TypeError("critical_speed needs a compiled model with a speed parameter")
     if speed in params:
@@ -211,7 +228,7 @@ def critical_speed(
         raise ValueError("need low < high and n >= 2")
 
     def roots(u):
-        A = state_matrix(compiled, **{speed: u}, **params)
+        A = state_matrix(compiled, params={**params, speed: u})
         zeros = structural_zero_roots(A) if structural else None
         return finite_eigvals(A), zeros
 

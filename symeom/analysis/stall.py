@@ -16,6 +16,7 @@ the wing point, along the wing's z axis (the lift direction for small angles).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -24,6 +25,7 @@ import sympy as sp
 from ..errors import ModelError
 from ..items.wing import Wing
 from ..parameters import signal_name
+from ._core import model_parameters
 
 __all__ = ["StallFeedback", "stall_feedback", "time_beyond_stall"]
 
@@ -114,7 +116,7 @@ def _value(expr, values: dict) -> float:
 
 
 def stall_feedback(model: Any, *, system: Any = None, lift_curve: Any = None,
-                   **params: Any) -> StallFeedback:
+                   params: Mapping[str, Any] | None = None, **kwargs: Any) -> StallFeedback:
     """The stall feedback of the wings with a lift curve in a compiled model.
 
     Parameters
@@ -126,15 +128,19 @@ def stall_feedback(model: Any, *, system: Any = None, lift_curve: Any = None,
     lift_curve : LiftCurve, optional
         Use this curve for every wing instead of the wings' own (another post-stall
         law on the same model: the curve does not enter the linear equations).
-    **params
+    params : mapping, optional
         Parameter values (those of the model's symbols that the wings use, the
         speed say); the others take their defaults.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
     StallFeedback
         Pass it as ``simulate(model, t, U, feedback=...)``.
     """
+    params = model_parameters(stall_feedback, model, params, kwargs, locals())
     if system is None:
         eqs = getattr(model, "equations", None)
         system = getattr(eqs, "system", None)

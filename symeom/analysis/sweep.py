@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ._core import batched_eigvals, is_compiled_model
+from ._core import batched_eigvals, is_compiled_model, model_parameters
 from .modal import IMAG_TOL, modal_order, modal_properties
 
 __all__ = ["SweepResult", "sweep", "track_eigenvalues"]
@@ -251,7 +252,8 @@ def sweep(
     progress: bool = True,
     chunk_size: int = 4096,
     track: bool = True,
-    **grid: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> SweepResult:
     """Eigenvalues of a compiled model over a parameter grid, with mode tracking.
 
@@ -266,12 +268,15 @@ def sweep(
         Number of grid points per eigenvalue call.
     track : bool
         Track modes along the first swept parameter (:func:`track_eigenvalues`).
-    **grid
+    params : mapping, optional
         Parameter values: scalars are held fixed, 1-D arrays are swept (full grid,
         ``indexing="ij"``, axes in keyword order).  If any swept value is a dask array,
         the evaluation is mapped over its chunks with :func:`dask.array.map_blocks` (using
         the active dask scheduler, e.g. a ``dask.distributed.Client``); dask is imported
         only in that case.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -292,6 +297,7 @@ def sweep(
     >>> res.eigenvalues.shape
     (10, 2)
     """
+    grid = model_parameters(sweep, compiled, params, kwargs, locals())
     if not is_compiled_model(compiled) and not hasattr(compiled, "eigenvalues"):
         raise TypeError("sweep needs a compiled model")
     swept: dict[str, Any] = {}
@@ -329,7 +335,7 @@ def _sweep_numpy(
     progress: bool,
 ) -> np.ndarray:
     if not axes:
-        return np.asarray(batched_eigvals(compiled, **fixed))
+        return np.asarray(batched_eigvals(compiled, params=fixed))
     mesh = np.meshgrid(*axes.values(), indexing="ij")
     shape = mesh[0].shape
     flat = [m.ravel() for m in mesh]
@@ -339,7 +345,7 @@ def _sweep_numpy(
     try:
         for s in range(0, total, chunk_size):
             chunk = {k: v[s : s + chunk_size] for k, v in zip(axes, flat, strict=True)}
-            e = np.asarray(batched_eigvals(compiled, **chunk, **fixed))
+            e = np.asarray(batched_eigvals(compiled, params={**chunk, **fixed}))
             e = np.broadcast_to(e, (len(chunk[next(iter(chunk))]),) + e.shape[-1:])
             if out is None:
                 out = np.empty((total, e.shape[-1]), dtype=complex)
@@ -362,11 +368,11 @@ def _sweep_dask(
     names = list(swept)
     # number of eigenvalues from one evaluation at the first grid point
     first = {k: np.asarray(a[:1].compute()) for k, a in zip(names, arrays, strict=True)}
-    n = np.asarray(batched_eigvals(compiled, **first, **fixed)).shape[-1]
+    n = np.asarray(batched_eigvals(compiled, params={**first, **fixed})).shape[-1]
 
     def block(*blocks: np.ndarray) -> np.ndarray:
         kw = dict(zip(names, blocks, strict=True))
-        e = np.asarray(batched_eigvals(compiled, **kw, **fixed))
+        e = np.asarray(batched_eigvals(compiled, params={**kw, **fixed}))
         return np.broadcast_to(e, blocks[0].shape + (n,)).astype(complex)
 
     ev = da.map_blocks(

@@ -10,12 +10,12 @@ diagonalisable, otherwise as a plain loop.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ._core import LinearSystem, as_linear_system, finite_array, resolve_indices
+from ._core import LinearSystem, as_linear_system, finite_array, model_parameters, resolve_indices
 from .discrete import discretize
 
 if TYPE_CHECKING:
@@ -137,7 +137,8 @@ def simulate(
     feedback_inputs: Sequence[str] | None = None,
     rtol: float = 1e-6,
     atol: float = 1e-9,
-    **params: Any,
+    params: Mapping[str, Any] | None = None,
+    **kwargs: Any,
 ) -> control.TimeResponseData:
     """Forced response on a uniform time grid (exact for the chosen input hold), or with a
     state-dependent input ``feedback`` solved to a tolerance.
@@ -173,8 +174,11 @@ def simulate(
         The inputs ``feedback`` returns values for, in order.
     rtol, atol : float
         Relative and absolute (state units) tolerances of the feedback integration.
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -193,7 +197,8 @@ def simulate(
     >>> bool(np.isclose(res.outputs[-1], 1 - np.exp(-1.0)))
     True
     """
-    lin = as_linear_system(sys_or_compiled, **params)
+    params = model_parameters(simulate, sys_or_compiled, params, kwargs, locals())
+    lin = as_linear_system(sys_or_compiled, params=params)
     lin.require_unbatched("simulate")
     t = finite_array(t, "t", " [s]").ravel()
     m = lin.B.shape[1]
@@ -237,7 +242,7 @@ def _traces(
     kind: str,
     params: dict[str, Any],
 ) -> control.TimeResponseData:
-    lin = as_linear_system(sys_or_compiled, **params)
+    lin = as_linear_system(sys_or_compiled, params=params)
     lin.require_unbatched(kind)
     t = finite_array(t, "t", " [s]").ravel()
     _uniform_dt(t)
@@ -279,7 +284,7 @@ def impulse(
     sys_or_compiled: Any,
     t: Any,
     input: str | int | Sequence[str | int] | None = None,
-    **params: Any,
+    *, params: Mapping[str, Any] | None = None, **kwargs: Any,
 ) -> control.TimeResponseData:
     """Unit impulse response ``y(t) = C e^{At} B_j`` for each chosen input ``j``.
 
@@ -292,8 +297,11 @@ def impulse(
         Uniform times [s] starting at 0.
     input : str, int or list, optional
         Inputs to excite (one trace each, default all).
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -308,6 +316,7 @@ def impulse(
     >>> bool(np.allclose(res.y[0, 0], 3 * np.exp(-2 * np.array([0.0, 0.5]))))
     True
     """
+    params = model_parameters(impulse, sys_or_compiled, params, kwargs, locals())
     return _traces(sys_or_compiled, t, input, "impulse", params)
 
 
@@ -315,7 +324,7 @@ def step(
     sys_or_compiled: Any,
     t: Any,
     input: str | int | Sequence[str | int] | None = None,
-    **params: Any,
+    *, params: Mapping[str, Any] | None = None, **kwargs: Any,
 ) -> control.TimeResponseData:
     """Unit step response (zero initial state) for each chosen input.
 
@@ -326,8 +335,11 @@ def step(
         Uniform times [s] starting at 0.
     input : str, int or list, optional
         Inputs stepped (one trace each, default all).
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -342,6 +354,7 @@ def step(
     >>> round(float(res.y[0, 0, -1]), 6)
     1.0
     """
+    params = model_parameters(step, sys_or_compiled, params, kwargs, locals())
     return _traces(sys_or_compiled, t, input, "step", params)
 
 

@@ -15,11 +15,12 @@ the wheelbase), in the frequency domain.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
+from ._core import model_parameters
 from .frequency import frequency_response
 from .ride import iso2631_weighting, road_psd_time
 from .road import RandomRoad, random_road
@@ -70,7 +71,8 @@ def two_track_rms(sys: Any, outputs: Sequence[str], *, u_m_s: float, wheelbase_m
                   inputs: Sequence[str] = ("lf_bump", "rf_bump", "lr_bump", "rr_bump"),
                   length: float = 100.0, shortest_wavelength: float = 0.05,
                   n_frequencies: int = 4000, weighting: dict | None = None,
-                  output_derivative: int = 0, **params: Any) -> dict[str, float]:
+                  output_derivative: int = 0,
+                  params: Mapping[str, Any] | None = None, **kwargs: Any) -> dict[str, float]:
     """Expected RMS of outputs on a two-track ISO 8608 road at constant speed.
 
     With ``H_L = G_lf + G_lr e^{-j w l/u}``, ``H_R`` alike and the coherence ``gamma``::
@@ -91,17 +93,21 @@ def two_track_rms(sys: Any, outputs: Sequence[str], *, u_m_s: float, wheelbase_m
     weighting : dict output -> ISO 2631-1 weighting name, optional
     output_derivative : int
         0: the outputs; 2: their second derivatives (accelerations of displacements).
-    **params
+    params : mapping, optional
         Model parameters of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
     dict output -> RMS
     """
+    params = model_parameters(two_track_rms, sys, params, kwargs, locals())
     f = u_m_s * np.logspace(np.log10(1 / length), np.log10(1 / shortest_wavelength),
                             n_frequencies)
     fr = frequency_response(sys, inputs=list(inputs), outputs=list(outputs), frequency_hz=f,
-                            **params)
+                            params=params)
     G = np.asarray(fr.response)  # (ny, 4, nf)
     delay = np.exp(-2j * np.pi * f * wheelbase_m / u_m_s)
     HL = G[:, 0, :] + G[:, 2, :] * delay
