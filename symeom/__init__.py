@@ -15,6 +15,8 @@ Data flows one way, and so do the imports of the stage packages::
     catalog.py finds and loads the installed models (symeom.models)
     cli/       the symeom command
     model_contract.py  what a model file declares (@model), checked once
+    parameters.py      the one parameter record (Parameter) of every stage
+    state_space.py     the one state-space record (LabelledStateSpace) of every stage
 """
 
 from . import analysis, items, numeric
@@ -94,6 +96,7 @@ from .model_contract import (
 )
 from .numeric import NumericEquations, derive_numeric
 from .parameters import Parameter, ParameterSet
+from .state_space import LabelledStateSpace, StateSpaceLike
 from .symbolic import Equations, System, derive, mirror
 
 
@@ -124,6 +127,7 @@ __all__ = [
     "InertiaError",
     "Item",
     "Joint",
+    "LabelledStateSpace",
     "LiftCurve",
     "Link",
     "Load",
@@ -150,6 +154,7 @@ __all__ = [
     "Sensor",
     "SingularMassError",
     "Spring",
+    "StateSpaceLike",
     "StaticEquilibriumError",
     "SweepResult",
     "System",

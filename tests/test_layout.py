@@ -25,6 +25,7 @@ PKG = ROOT / "symeom"
 
 LAYERS = {
     "symeom.errors": 0, "symeom.parameters": 0, "symeom.model_contract": 0,
+    "symeom.state_space": 0,
     "symeom.items": 1,
     "symeom.symbolic": 2,
     "symeom.numeric": 3,

@@ -9,7 +9,8 @@ Every public analysis function accepts either
    valued parameters (shape ``S + (n, n)`` etc.).
 
 A plain ``(A, B, C, D)`` tuple of arrays is accepted too (states, inputs and outputs are
-then named ``x0, x1, ...``, ``u0, ...``, ``y0, ...``).
+then named ``x0, x1, ...``, ``u0, ...``, ``y0, ...``), and a
+:class:`~symeom.state_space.LabelledStateSpace` (a ``state_space()`` result) with its labels.
 
 A compiled model may also have ``subsystem(inputs, outputs)`` (symeom's numeric models
 do): the functions then evaluate only what they use (:func:`state_matrix` for ``A``,
@@ -25,11 +26,15 @@ import inspect
 import sys
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..errors import NonFiniteError, ParameterError, UnknownSignalError
+from ..state_space import LabelledStateSpace
+
+if TYPE_CHECKING:
+    import control
 
 __all__ = [
     "LinearSystem", "analysis_options", "as_linear_system", "finite_array", "is_compiled_model",
@@ -116,6 +121,9 @@ def _is_statespace(obj: Any) -> bool:
 class LinearSystem:
     """Numeric linear system ``x' = A x + B u``, ``y = C x + D u`` with names.
 
+    The analysis toolkit's :class:`~symeom.state_space.StateSpaceLike` (the shape of
+    every stage's state space), with the parameter values it was evaluated at.
+
     The matrices may carry leading batch dimensions ``S`` (``A`` of shape ``S + (n, n)``)
     when a compiled model was evaluated with array-valued parameters.
     """
@@ -142,6 +150,14 @@ class LinearSystem:
                 f"{what} needs scalar parameter values; got parameter arrays giving batch "
                 f"shape {self.batch_shape} (use symeom.analysis.sweep for parameter grids)"
             )
+
+    def to_control(self) -> control.StateSpace:
+        """A :class:`control.StateSpace` with the state, input and output labels (one
+        system: no batch dimensions)."""
+        self.require_unbatched("to_control")
+        return LabelledStateSpace(self.A, self.B, self.C, self.D, states=self.states,
+                                  inputs=self.inputs, outputs=self.outputs,
+                                  name=self.name).to_control()
 
     def select(
         self,
@@ -292,14 +308,16 @@ def as_linear_system(sys: Any, *, params: Mapping[str, Any] | None = None,
             raise TypeError("parameter values were given for a plain (A, B, C, D) tuple")
         A, B, C, D = (np.atleast_2d(np.asarray(m, dtype=float)) for m in sys)
         n, m, p = A.shape[-1], B.shape[-1], C.shape[-2]
+        # a LabelledStateSpace (a state_space() result) brings its labels
         return LinearSystem(
             A,
             B,
             C,
             D,
-            [f"x{i}" for i in range(n)],
-            [f"u{i}" for i in range(m)],
-            [f"y{i}" for i in range(p)],
+            _labels(sys, "states", n, "x"),
+            _labels(sys, "inputs", m, "u"),
+            _labels(sys, "outputs", p, "y"),
+            str(getattr(sys, "name", "") or ""),
         )
     raise TypeError(
         "expected a control.StateSpace, a compiled symeom model (with .state_space()) or an "

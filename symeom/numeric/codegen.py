@@ -33,14 +33,14 @@ import keyword
 import textwrap
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
 from .. import errors as _errors
 from ..errors import ParameterError
-from ..parameters import item_symbols
+from ..parameters import Parameter, item_symbols
 from ..symbolic.equations import Equations
 from ..symbolic.speed import speed_polynomial
 from ._evaluation import (
@@ -117,25 +117,27 @@ class _Printer(NumPyPrinter):
         return super()._print_Pow(expr, rational=rational)
 
 
-class _Parameter(NamedTuple):
-    name: str
-    default: float | None
-    unit: str
-    description: str
+class _Argument(NamedTuple):
+    """A model parameter (the one :class:`~symeom.parameters.Parameter` record) and the
+    Python identifier it has in the generated code (``_p3`` for a name that is not one)."""
+
+    parameter: Parameter
     ident: str
-    declared: bool
+
+    def __getattr__(self, field: str) -> Any:  # name, default, unit, description
+        return getattr(self.parameter, field)
 
 
-def _parameter_table(eqs: Equations, allow_undeclared: bool) -> list[_Parameter]:
+def _parameter_table(eqs: Equations, allow_undeclared: bool) -> list[_Argument]:
     """Declared parameters in order, then the other free symbols by name."""
-    table: list[_Parameter] = []
+    table: list[Parameter] = []
     seen: set[str] = set()
     for p in eqs.parameters:
         if p.name in seen:
             continue
         seen.add(p.name)
         default = None if p.default is None else float(p.default)
-        table.append(_Parameter(p.name, default, p.unit or "", p.description or "", "", True))
+        table.append(Parameter(p.name, default, p.unit or "", p.description or ""))
     free = sorted({s.name for s in eqs.free_symbols} - seen)
     if free and not allow_undeclared:
         raise ParameterError(
@@ -143,16 +145,16 @@ def _parameter_table(eqs: Equations, allow_undeclared: bool) -> list[_Parameter]
             f"model {eqs.name!r}: undeclared free symbol(s) {', '.join(free)}: "
             "declare them as parameters (with default and unit) before generating code",
         )
-    table += [_Parameter(n, None, "", "", "", False) for n in free]
+    table += [Parameter(n, None) for n in free]
     idents = []
     for i, entry in enumerate(table):
         ok = entry.name.isidentifier() and not keyword.iskeyword(entry.name)
         ok = ok and not entry.name.startswith("_") and entry.name not in _RESERVED
         idents.append(entry.name if ok else f"_p{i}")
-    return [e._replace(ident=ident) for e, ident in zip(table, idents, strict=True)]
+    return [_Argument(e, ident) for e, ident in zip(table, idents, strict=True)]
 
 
-def _canonical(eqs: Equations, table: list[_Parameter]) -> dict[str, sp.Matrix]:
+def _canonical(eqs: Equations, table: list[_Argument]) -> dict[str, sp.Matrix]:
     """The matrices with every symbol replaced by a plain symbol of its identifier."""
     by_name = {p.name: sp.Symbol(p.ident) for p in table}
     rep = {s: by_name[s.name] for s in eqs.free_symbols}
@@ -189,7 +191,7 @@ def _emit(name: str, args: list[str], blocks: list[tuple[str, sp.Matrix, list]],
     return lines
 
 
-def _depends(mats: dict[str, sp.Matrix], table: list[_Parameter]) -> dict[str, tuple[str, ...]]:
+def _depends(mats: dict[str, sp.Matrix], table: list[_Argument]) -> dict[str, tuple[str, ...]]:
     idents = [p.ident for p in table]
     out = {}
     for n, m in mats.items():
@@ -198,7 +200,7 @@ def _depends(mats: dict[str, sp.Matrix], table: list[_Parameter]) -> dict[str, t
     return out
 
 
-def _speed_blocks(eqs: Equations, table: list[_Parameter], speed: str | None
+def _speed_blocks(eqs: Equations, table: list[_Argument], speed: str | None
                   ) -> dict[str, dict[int, sp.Matrix]] | None:
     """Coefficient matrices of each power of the speed, or None."""
     if speed is None or speed not in {p.name for p in table}:
@@ -235,7 +237,7 @@ def _signals(names: Sequence[str], units: Sequence[str] | None) -> str:
     return ", ".join(parts) if parts else "(none)"
 
 
-def _docstring(eqs: Equations, table: list[_Parameter], shapes: list[tuple[str, tuple[int, int]]],
+def _docstring(eqs: Equations, table: list[_Argument], shapes: list[tuple[str, tuple[int, int]]],
                powers: dict[str, dict[int, sp.Matrix]] | None, speed: str | None) -> str:
     nq, nv = len(eqs.coordinates), len(eqs.speeds)
     nu, ny = len(eqs.inputs), len(eqs.outputs)
@@ -312,7 +314,7 @@ def _docstring(eqs: Equations, table: list[_Parameter], shapes: list[tuple[str, 
     return "\n".join(_doc_escape(line) for line in lines) + "\n"
 
 
-def dropped_symbols(eqs: Equations, table: list[_Parameter]) -> list[str]:
+def dropped_symbols(eqs: Equations, table: list[_Argument]) -> list[str]:
     """Names of the system's symbols that are neither parameters nor in any matrix.
 
     They dropped out of the equations (a gravity that only sets preloads, a
@@ -326,7 +328,7 @@ def dropped_symbols(eqs: Equations, table: list[_Parameter]) -> list[str]:
     return sorted({s.name for s in item_symbols(system.items)} - known)
 
 
-def table_names_unused(eqs: Equations, table: list[_Parameter]) -> list[str]:
+def table_names_unused(eqs: Equations, table: list[_Argument]) -> list[str]:
     """Names of declared parameters that appear in no matrix."""
     free = {s.name for s in eqs.free_symbols}
     return [p.name for p in table if p.name not in free]

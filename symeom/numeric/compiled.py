@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from ..parameters import Parameter
+from ..state_space import LabelledStateSpace
 from ..symbolic.equations import Equations, register_backend
 from ..symbolic.speed import speed_polynomial
 from .codegen import _source
@@ -83,8 +84,35 @@ class CompiledModel(NumericModel):
 
     @property
     def parameters(self) -> list[Parameter]:
-        """The keyword parameters (``default`` is None when a value is required)."""
+        """The keyword parameters (``default`` is None when a value is required).
+
+        The :class:`~symeom.parameters.Parameter` records of the equations; the runtime
+        (which a generated module copies and which imports only NumPy) keeps them as the
+        rows ``(name, default, unit, description)`` of ``parameter_table``.
+        """
         return [Parameter(*p) for p in self.parameter_table]
+
+    # the runtime's StateSpaceMatrices (a generated module's own copy) with the labels
+    def state_space(  # type: ignore[override]
+            self, *args: object, **params: Any) -> LabelledStateSpace:
+        """Explicit state space ``x' = A x + B u``, ``y = C x + D u``, labelled.
+
+        The runtime's :meth:`~symeom.numeric.runtime.NumericModel.state_space` (the same
+        ``A (..., nx, nx)``, ``B``, ``C``, ``D``, states ``x = [q, v - M^-1 G u]``) as
+        the :class:`~symeom.state_space.LabelledStateSpace` of every stage: it unpacks
+        as ``A, B, C, D`` and names this model's (or subsystem's) states, inputs and
+        outputs.
+
+        Parameters
+        ----------
+        **params : float or array_like
+            Parameter values by name (SI units); missing ones take their defaults.
+
+        Returns
+        -------
+        LabelledStateSpace
+        """
+        return LabelledStateSpace.of_model(self, super().state_space(*args, **params))
 
     def __reduce__(self) -> tuple[Callable[..., CompiledModel], tuple[None, str]]:
         # The kernels live in executed source: pickle only the source and rebuild from it

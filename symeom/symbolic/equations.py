@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import sympy as sp
 
 from ..parameters import Parameter
+from ..state_space import LabelledStateSpace
 from .blocks import canonical
 from .linalg import diagonal_blocks, solve_exact
 from .preload import Statics, item_preloads, statics_of
@@ -42,17 +43,14 @@ def register_backend(name: str, compiler: Callable) -> None:
     BACKENDS[name] = compiler
 
 
-class SymbolicStateSpace(NamedTuple):
+class SymbolicStateSpace(LabelledStateSpace):
     """Explicit state space ``x' = A x + B u``, ``y = C x + D u`` (:meth:`Equations.state_space`).
 
-    Unpacks as ``A, B, C, D`` like the tuple it replaces; the numeric stage's
-    :class:`~symeom.numeric.StateSpaceMatrices` has the same field names.
+    The :class:`~symeom.state_space.LabelledStateSpace` of every stage with SymPy
+    matrices: unpacks as ``A, B, C, D`` like the tuple it replaces, and carries the
+    ``states``, ``inputs`` and ``outputs`` of the equations (``to_control()`` once the
+    matrices are numbers).
     """
-
-    A: sp.Matrix
-    B: sp.Matrix
-    C: sp.Matrix
-    D: sp.Matrix
 
 
 class Descriptor(NamedTuple):
@@ -259,7 +257,8 @@ class Equations:
         Returns
         -------
         SymbolicStateSpace
-            ``(A, B, C, D)``, sympy matrices; the states are :attr:`states`.
+            ``(A, B, C, D)``, sympy matrices, labelled with :attr:`states`,
+            :attr:`inputs` and :attr:`outputs`.
         """
         nq, nv, nu = len(self.coordinates), len(self.speeds), len(self.inputs)
         rhs = sp.Matrix.hstack(self.K, self.C, self.F, self.G)
@@ -297,7 +296,8 @@ class Equations:
             Cx = sp.Matrix.hstack(self.Cq, self.Cv)
         else:
             Cx = clean(sp.Matrix.hstack(self.Cq - self.Ca * MK, self.Cv - self.Ca * MC))
-        return SymbolicStateSpace(A, B, Cx, D)
+        return SymbolicStateSpace(A, B, Cx, D, states=self.states, inputs=self.inputs,
+                                  outputs=self.outputs, name=self.name)
 
     # ---------------------------------------------------------- evaluation
     def subs(self, values: dict) -> Equations:
