@@ -181,8 +181,9 @@ def _function_text(fn: Any, seen: dict[int, str]) -> str:
 def _value_text(value: Any, seen: dict[int, str]) -> str:
     """Text of a value user code reads: user classes and functions by their code."""
     if isinstance(value, ModuleType):
-        if _is_user_module(value.__name__) and getattr(value, "__file__", None):
-            return f"module({value.__name__};{_file_hash(value.__file__)})"
+        path = getattr(value, "__file__", None)
+        if _is_user_module(value.__name__) and path:
+            return f"module({value.__name__};{_file_hash(path)})"
         return f"module({value.__name__})"
     if isinstance(value, (staticmethod, classmethod)):
         return type(value).__name__ + "(" + _value_text(value.__func__, seen) + ")"
@@ -324,7 +325,7 @@ def source_hash(fn: Callable | ModuleType) -> str:
     h = hashlib.sha256()
     for m in _model_modules(module):
         h.update(m.__name__.encode())
-        h.update(_file_hash(m.__file__).encode())
+        h.update(_file_hash(m.__file__ or "").encode())  # every one has a file
     return h.hexdigest()
 
 
@@ -377,9 +378,14 @@ class EquationCache:
                  source_hash(source) if source is not None else "-"]
         return hashlib.sha256("|".join(parts).encode()).hexdigest()
 
+    @property
+    def _root(self) -> Path:
+        """``folder``, which ``__post_init__`` has set."""
+        return self.folder if self.folder is not None else cache_folder()
+
     def path(self, key: str) -> Path:
         """File of an entry."""
-        return self.folder / f"{key[:2]}" / f"{key}.pickle"
+        return self._root / f"{key[:2]}" / f"{key}.pickle"
 
     def get(self, key: str) -> Equations | None:
         """The cached equations of ``key``, or None (a broken entry is removed)."""
@@ -424,7 +430,7 @@ class EquationCache:
 
     def _prune(self) -> None:
         try:
-            entries = sorted(self.folder.glob("*/*.pickle"), key=lambda p: p.stat().st_mtime)
+            entries = sorted(self._root.glob("*/*.pickle"), key=lambda p: p.stat().st_mtime)
         except OSError:
             return
         for old in entries[:-MAX_ENTRIES] if len(entries) > MAX_ENTRIES else ():
@@ -433,7 +439,7 @@ class EquationCache:
     def clear(self) -> int:
         """Remove every entry; the number removed."""
         n = 0
-        for p in self.folder.glob("*/*.pickle"):
+        for p in self._root.glob("*/*.pickle"):
             _discard(p)
             n += 1
         return n

@@ -34,7 +34,7 @@ import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from types import ModuleType
+from types import MappingProxyType, ModuleType
 from typing import Any
 
 from .errors import ModelContractError, ModelError
@@ -96,7 +96,7 @@ def _from_file(target: str, func: str) -> Callable:
     if spec is None or spec.loader is None:
         raise ModelNotFound(None, f"cannot load {target} as a Python file")
     module = importlib.util.module_from_spec(spec)
-    module.__symeom_stamp__ = stamp
+    module.__dict__["__symeom_stamp__"] = stamp
     sys.modules[name] = module
     try:
         spec.loader.exec_module(module)
@@ -271,7 +271,7 @@ def _call(fn: Callable, spec: str, kwargs: dict) -> Any:
         try:
             sig = inspect.signature(fn).parameters
         except (TypeError, ValueError):
-            sig = {}
+            sig = MappingProxyType({})
         takes_any = any(p.kind == p.VAR_KEYWORD for p in sig.values())
         extra = sorted(k for k in kwargs if k not in sig and not takes_any)
         if extra:

@@ -30,8 +30,8 @@ class _FakeModel:
         if unknown:
             raise TypeError(f"unknown parameters {sorted(unknown)}; known: {sorted(known)}")
         vals = [np.asarray(params.get(p.name, p.default), dtype=float) for p in self.parameters]
-        vals = np.broadcast_arrays(*vals)
-        return {p.name: v for p, v in zip(self.parameters, vals, strict=True)}
+        wide = np.broadcast_arrays(*vals)
+        return {p.name: v for p, v in zip(self.parameters, wide, strict=True)}
 
     def state_space(self, **params: Any):  # pragma: no cover - abstract
         raise NotImplementedError

@@ -248,7 +248,7 @@ def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
     kinds = []
     for i in range(n):
         c = critical_speed(compiled, speed=speed, low=low, high=high,
-                           **{k: float(a[i]) for k, a in arrays.items()})
+                           params={k: float(a[i]) for k, a in arrays.items()})
         speeds[i] = c.speed_m_s if c.found else np.nan
         kinds.append(c.kind)
     return CriticalSpeedCurve(arrays, speeds, kinds)

@@ -318,13 +318,14 @@ class GainSchedule:
                ) -> GainSchedule:
         """Design at each speed: ``plant_at(u)`` gives the state space (e.g.
         ``lambda u: num.ss(u=u)`` of a compiled model), the two callables the designs."""
-        speeds = np.asarray(sorted(float(u) for u in speeds))
-        lq, ob = [], []
-        for u in speeds:
+        grid = np.asarray(sorted(float(u) for u in speeds))
+        lq: list[LqrDesign] = []
+        ob: list[ObserverDesign | None] = []
+        for u in grid:
             sys = plant_at(u)
             lq.append(design_lqr(sys, u))
             ob.append(design_observer(sys, u) if design_observer else None)
-        return cls(speeds, lq, ob)
+        return cls(grid, lq, ob)
 
     def _interp(self, u: float, key: Callable[[int], np.ndarray]) -> np.ndarray:
         u = float(np.clip(u, self.speeds[0], self.speeds[-1]))
@@ -341,7 +342,13 @@ class GainSchedule:
 
     def observer_gain(self, u: float) -> np.ndarray:
         """Kalman gain at speed ``u``."""
-        return self._interp(u, lambda j: self.observers[j].L)
+        return self._interp(u, lambda j: self._observer(j).L)
+
+    def _observer(self, j: int) -> ObserverDesign:
+        design = self.observers[j]
+        if design is None:
+            raise ValueError(f"the schedule has no observer at {self.speeds[j]} m/s")
+        return design
 
     def at(self, u: float) -> tuple[LqrDesign, ObserverDesign | None]:
         """The designs with the interpolated gains at ``u`` (weights of the nearest)."""

@@ -160,7 +160,7 @@ def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: 
         at = {**fixed, parameter: float(xv)}
         s = nonzero_roots(np.asarray(state_matrix(compiled, params=at)))
         if s.size < m:  # the root is so near zero here that the rank tests count it there
-            return None
+            return complex(np.nan)  # not tracked here
         return complex(s[np.argmin(np.abs(s - guess))]) if s.size else complex(np.nan)
 
     found: list[Crossing] = []
@@ -168,7 +168,7 @@ def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: 
         branch = tracked[:, mode]
         idx = np.nonzero(~np.isnan(branch))[0]
         runs: list[list[int]] = []  # [sign, first index, last index]
-        for i in idx:
+        for i in map(int, idx):
             sg = int(signs[i, mode])
             if runs and runs[-1][0] == sg:
                 runs[-1][2] = i

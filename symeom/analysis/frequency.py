@@ -334,8 +334,8 @@ def default_frequency_grid_hz(eigenvalues: Any, step_decades: float = 0.005) -> 
 def frequency_response(
     sys_or_compiled: Any,
     omega_rad_s: Any = None,
-    inputs: Sequence[str | int] | str | None = None,
-    outputs: Sequence[str | int] | str | None = None,
+    inputs: Sequence[str | int] | str | int | None = None,
+    outputs: Sequence[str | int] | str | int | None = None,
     *,
     frequency_hz: Any = None,
     method: str = "auto",

@@ -81,8 +81,8 @@ class StallFeedback:
                 cl = c.cn_max * math.sin(a) * math.cos(a)
                 width = self._width[i]
                 if width > 0:
-                    r = min(1.0, (abs(a) - stall) / width)
-                    blend = r * r * (3 - 2 * r)
+                    ratio = min(1.0, float(abs(a) - stall) / width)
+                    blend = ratio * ratio * (3 - 2 * ratio)
                     cl = (1 - blend) * cla * (a - c.alpha_zero_lift) + blend * cl
             elif law == "saturate":
                 cl = cla * (math.copysign(stall, a) - c.alpha_zero_lift)
@@ -159,7 +159,9 @@ def stall_feedback(model: Any, *, system: Any = None, lift_curve: Any = None,
     a0, qS, cla = [], [], []
     for w in wings:
         U = w.speed(bodies[w.body])
-        a0.append((lift_curve or w.lift_curve).alpha0)
+        curve = lift_curve or w.lift_curve
+        assert curve is not None  # the wings were chosen by their lift curves
+        a0.append(curve.alpha0)
         qS.append(_value(w.rho * U**2 / 2 * w.area, values))
         cla.append(-_value(w.derivatives["CZw"], values))
     curves = [lift_curve or w.lift_curve for w in wings]

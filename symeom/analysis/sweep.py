@@ -355,6 +355,8 @@ def _sweep_numpy(
     finally:
         if bar is not None:
             bar.close()
+    if out is None:  # no point at all
+        out = np.empty((0, 0), dtype=complex)
     return out.reshape(shape + (out.shape[-1],))
 
 

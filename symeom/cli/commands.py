@@ -197,7 +197,8 @@ def cmd_models(args) -> int:
         print("\n  name        default     unit        description")
         for p in params:
             star = " (symbolic by default)" if p.name in sym else ""
-            print(f"  {p.name:<11} {number(p.default):<11} {p.unit or '-':<11} "
+            default = "-" if p.default is None else number(p.default)
+            print(f"  {p.name:<11} {default:<11} {p.unit or '-':<11} "
                   f"{p.description}{star}")
         for key, values in info.presets.items():
             print(f"  preset {key}: {values_text(values, _units(name))}")
@@ -276,7 +277,7 @@ def cmd_eig(args) -> int:
     for values in itertools.product(*(call.swept[n] for n in swept)):
         point = dict(zip(swept, (float(v) for v in values), strict=True))
         at = {**{k: v for k, v in defaults.items() if k not in point}, **point}
-        table = modal_table(num, **point)
+        table = modal_table(num, params=point)
         where = f"at {values_text(at, call.units)}" if at else "all parameters as numbers"
         if args.format == "markdown":
             print(f"\n**{label}, {where}**\n")
@@ -388,6 +389,8 @@ def run_report(args):
                        f"{', '.join(call.swept)}")
     check_output_folder(args.out, "symeom-report.json", legacy=False, what="symeom report")
     module = catalog.model_module(call.spec)
+    name: str | None
+    values: np.ndarray | None
     if call.swept:
         name, values = next(iter(call.swept.items()))
     else:

@@ -28,6 +28,7 @@ import tempfile
 import threading
 import time
 from pathlib import Path
+from typing import Any
 
 __all__ = [
     "InterruptGuard", "OutputFolderError", "PartialFolder", "check_output_folder",
@@ -169,7 +170,7 @@ def remove_stale(target: Path) -> list[Path]:
     list of Path
         The folders removed.
     """
-    removed = []
+    removed: list[Path] = []
     try:
         entries = list(target.parent.iterdir())
     except OSError:
@@ -196,7 +197,7 @@ class InterruptGuard:
     def __init__(self) -> None:
         self.interrupted = False
         self.deferred = False
-        self._previous = None
+        self._previous: Any = None  # the handler signal.signal() returned
 
     def handler(self, signum, frame) -> None:
         self.interrupted = True
@@ -229,7 +230,7 @@ class PartialFolder:
         self.target = target
         self.path = Path(tempfile.mkdtemp(dir=target.parent,
                                           prefix=f".{target.name}.partial-{os.getpid()}-"))
-        self._fd = os.open(self.path / LOCK, os.O_RDWR | os.O_CREAT, 0o600)
+        self._fd: int | None = os.open(self.path / LOCK, os.O_RDWR | os.O_CREAT, 0o600)
         fcntl.flock(self._fd, fcntl.LOCK_EX)
         umask = os.umask(0)
         os.umask(umask)

@@ -70,6 +70,13 @@ class ActiveResults:
     seconds: dict = field(default_factory=dict)
 
 
+def _schedule(res: ActiveResults) -> GainSchedule:
+    """The designed gain schedule (designed before any loop is closed)."""
+    if res.schedule is None:
+        raise RuntimeError("the gain schedule is designed before the loops are closed")
+    return res.schedule
+
+
 def controller_at(models: ActiveModels, schedule: GainSchedule, u_m_s: float,
                   w: DesignWeights) -> tuple[Any, Any, Any]:
     """Shaped model at ``u`` with the schedule's interpolated gains: (shaped, lqr, obs)."""
@@ -130,7 +137,7 @@ def ride_study(res: ActiveResults, say: Callable[[str], None]) -> None:
                          "rear_tilt_rms_deg", "beyond_stall_pct"), np.nan)})
                     continue
                 wing = _wing(u) if car != "no wings" else None
-                ctrl = controller_at(models, res.schedule, u, res.weights) \
+                ctrl = controller_at(models, _schedule(res), u, res.weights) \
                     if car == "active" else None
                 outs = keep + (("front_tilt", "rear_tilt") if car == "active" else
                                ("front_wing_angle", "rear_wing_angle") if car == "C" else ())
@@ -165,7 +172,7 @@ def linear_ride_study(res: ActiveResults) -> None:
 
     for u in res.settings.speeds_m_s:
         for car in CARS:
-            sys = active_loop(res.models, res.schedule, u, res.weights) if car == "active" \
+            sys = active_loop(res.models, _schedule(res), u, res.weights) if car == "active" \
                 else res.models.ss(car, u)
             stable = float(stability_margin(sys, zero_tol=1e-8)) < 0
             row = {"speed_m_s": u, "car": car, "stable": stable}
@@ -185,7 +192,7 @@ def bode_study(res: ActiveResults, speeds: tuple = (30.0, 50.0, 70.0)) -> None:
     res.bode = {"frequency_hz": f, "speeds": speeds, "curves": {}}
     for u in speeds:
         for car in CARS:
-            sys = active_loop(res.models, res.schedule, u, res.weights) if car == "active" \
+            sys = active_loop(res.models, _schedule(res), u, res.weights) if car == "active" \
                 else res.models.ss(car, u)
             if float(stability_margin(sys, zero_tol=1e-8)) >= 0:
                 continue
@@ -207,7 +214,7 @@ def stability_study(res: ActiveResults) -> None:
     for i, u in enumerate(speeds):
         curves["no wings"][i] = float(stability_margin(res.models.ss("no wings", u), zero_tol=1e-8))
         curves["C"][i] = float(stability_margin(res.models.ss("C", u), zero_tol=1e-8))
-        for key, sched in (("active, scheduled", res.schedule), ("active, 50 m/s gains", fixed)):
+        for key, sched in (("active, scheduled", _schedule(res)), ("active, 50 m/s gains", fixed)):
             curves[key][i] = float(stability_margin(active_loop(res.models, sched, u,
                                                                 res.weights), zero_tol=1e-8))
     critical = {}

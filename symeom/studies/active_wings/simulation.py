@@ -108,7 +108,9 @@ def limited_simulation(plant: Any, road: np.ndarray, dt: float, limits: Limits,
         Acd, Bcd = discretize_zoh(Aa - L @ Ca, np.hstack([Ba - L @ Da, L]), dt)
         xc = np.zeros(Aa.shape[0])
         travel = np.deg2rad(limits.tilt_deg)
-        k, c = wing["k_servo"], wing["c_servo"]
+        if wing is None:
+            raise ValueError("the actively tilted car needs its wing data (wing=)")
+        k, c, wing_alpha0 = wing["k_servo"], wing["c_servo"], wing["alpha0"]
         # the filter's estimate of each wing's angle of attack (no feedthrough: a velocity)
         ja = signal_indices(list(shaped.output_labels), ["front_alpha", "rear_alpha"],
                             "output")
@@ -129,7 +131,7 @@ def limited_simulation(plant: Any, road: np.ndarray, dt: float, limits: Limits,
             if guard is not None:
                 # alpha follows the tilt one to one: keep alpha0 + (alpha_hat - theta) + cmd
                 # within the stall angle less the guard
-                body = wing["alpha0"] + C_alpha @ xc - theta
+                body = wing_alpha0 + C_alpha @ xc - theta
                 cmd = np.clip(cmd, -guard - body, guard - body)
             # servo moment k (cmd - theta) - c rate within +/- moment limit
             lo = theta + (-limits.moment_n_m + c * rate) / k

@@ -108,7 +108,7 @@ def frequency_study(models: StudyModels, speeds: Iterable[float] = (10, 30, 40, 
         for cfg in ("no wings", "C"):
             num, params = models.model(cfg)
             fr = frequency_response(num, outputs=["bounce", "pitch"], frequency_hz=f,
-                                    u=float(u), **params)
+                                    params={"u": float(u), **params})
             G = wheelbase_filter(fr, "front_bump", "rear_bump", WHEELBASE_M, float(u))
             out["curves"][(u, cfg)] = 20 * np.log10(np.abs(G.response[:, 0, :]))
         for lo, hi in ((0.1, 1.0), (1.0, 10.0)):
@@ -148,17 +148,18 @@ def masses_speeds_study(models: StudyModels, settings: Settings) -> dict:
         loci[cfg] = eigenvalues_of(num, u=u, **params)
     crit = []
     for cfg in CONFIGURATIONS:
-        row = {"configuration": cfg}
+        row: dict[str, Any] = {"configuration": cfg}
         for conv in CONVENTIONS:
             num, params = models.model(cfg, conv)
             row[f"critical_speed_{conv}_m_s"] = float(
-                critical_speeds(num, settings.speeds_m_s, **params))
+                critical_speeds(num, settings.speeds_m_s, params=params))
         crit.append(row)
     speed_rows = []
     for speed in (10.0, 30.0, 40.0, 50.0, 60.0, 70.0):
         for cfg in ("no wings", "C"):
             num, params = models.model(cfg)
-            stable = float(stability_margin(num, zero_tol=ZERO_TOL, u=speed, **params)) < 0
+            stable = float(stability_margin(num, zero_tol=ZERO_TOL,
+                                            params={"u": speed, **params})) < 0
             r = batched_ride(num, speed, 5, settings.n_frequencies, **params)
             speed_rows.append({"speed_m_s": speed, "configuration": cfg, "stable": stable,
                                **{k: (float(v) if stable else np.nan) for k, v in r.items()}})
@@ -173,7 +174,8 @@ def ride_study(models: StudyModels, settings: Settings) -> dict:
         row: dict[str, Any] = {"configuration": cfg}
         for conv in CONVENTIONS:
             num, params = models.model(cfg, conv)
-            stable = float(stability_margin(num, zero_tol=ZERO_TOL, u=SPEED_M_S, **params)) < 0
+            stable = float(stability_margin(num, zero_tol=ZERO_TOL,
+                                            params={"u": SPEED_M_S, **params})) < 0
             r = batched_ride(num, SPEED_M_S, 5, settings.n_frequencies, **params)
             keys = r if conv == "consistent" else ("a_v_m_s2",)
             for k in keys:

@@ -141,7 +141,11 @@ def derive_models(progress: Callable[[str], None] | None = None,
     half_car = catalog.load_model("half_car")
     half_car_wings = catalog.load_model("half_car_wings")
     say = progress or (lambda text: None)
-    wings, nowings, equations, seconds, cached = {}, {}, {}, {}, {}
+    wings: dict[str, Any] = {}
+    nowings: dict[str, Any] = {}
+    equations: dict[Any, Any] = {}
+    seconds: dict[Any, Any] = {}
+    cached: dict[Any, Any] = {}
     for conv in conventions:
         for key, fn, system in (
                 ("wings", half_car_wings, half_car_wings(symbolic=SYMBOLS, mbc=5)),

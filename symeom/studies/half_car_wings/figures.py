@@ -57,8 +57,7 @@ def _draw_items(ax: Any, system: Any, labels: bool) -> None:
     from ...items.wing import Wing
 
     bodies = {b.name: b for b in system.bodies}
-    loc = {name: _xz(b.location) for name, b in bodies.items()}
-    loc["ground"] = None
+    loc = {name: _xz(b.location) for name, b in bodies.items()}  # ground: no entry
     chassis = next(iter(bodies))
     xs = [p[0] for n, p in loc.items() if p is not None]
     ax.axhline(0.0, color="0.3", lw=1.5, zorder=1)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -28,8 +29,8 @@ from .configuration import (
 __all__ = ["batched_ride", "critical_speeds", "eigenvalues_of", "rms", "road_simulation"]
 
 
-def critical_speeds(num: Any, speeds_m_s: np.ndarray, iterations: int = 40,
-                    **params: Any) -> np.ndarray:
+def critical_speeds(num: Any, speeds_m_s: np.ndarray, *, iterations: int = 40,
+                    params: Mapping[str, Any] | None = None, **kwargs: Any) -> np.ndarray:
     """Critical speed (first ``max Re(s) > 0``) at every point of a parameter grid.
 
     One batched eigenvalue call over ``speeds x grid`` brackets the first crossing,
@@ -43,8 +44,10 @@ def critical_speeds(num: Any, speeds_m_s: np.ndarray, iterations: int = 40,
         Increasing speed grid [m/s].
     iterations : int
         Bisection steps (the bracket shrinks by ``2**iterations``).
-    **params
+    params : mapping, optional
         Other parameters; arrays broadcast to the grid shape ``S``.
+    **kwargs
+        The same as keywords.
 
     Returns
     -------
@@ -52,14 +55,14 @@ def critical_speeds(num: Any, speeds_m_s: np.ndarray, iterations: int = 40,
         Critical speed [m/s]; ``inf`` when stable over the whole grid, ``speeds_m_s[0]``
         when already unstable there.
     """
-    arrays = {k: np.asarray(v, dtype=float) for k, v in params.items()}
+    arrays = {k: np.asarray(v, dtype=float) for k, v in {**(params or {}), **kwargs}.items()}
     shape = np.broadcast_shapes(*(a.shape for a in arrays.values())) if arrays else ()
     flat = {k: np.broadcast_to(a, shape).ravel() for k, a in arrays.items()}
     npts = int(np.prod(shape)) if shape else 1
     flat = {k: (v if v.size else np.zeros(npts)) for k, v in flat.items()}
     s = np.asarray(speeds_m_s, dtype=float)
-    margin = stability_margin(num, zero_tol=ZERO_TOL, u=s[:, None],
-                              **{k: v[None, :] for k, v in flat.items()})
+    at = {"u": s[:, None], **{k: v[None, :] for k, v in flat.items()}}
+    margin = stability_margin(num, zero_tol=ZERO_TOL, params=at)
     margin = np.broadcast_to(margin, (s.size, npts))
     unstable = margin > 0
     found = unstable.any(axis=0)
@@ -72,7 +75,7 @@ def critical_speeds(num: Any, speeds_m_s: np.ndarray, iterations: int = 40,
         sub = {k: v[todo] for k, v in flat.items()}
         for _ in range(iterations):
             mid = 0.5 * (lo + hi)
-            margin = stability_margin(num, zero_tol=ZERO_TOL, u=mid, **sub)
+            margin = stability_margin(num, zero_tol=ZERO_TOL, params={"u": mid, **sub})
             bad = np.broadcast_to(margin, mid.shape) > 0
             hi = np.where(bad, mid, hi)
             lo = np.where(bad, lo, mid)

@@ -14,6 +14,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ..output import InterruptGuard, PartialFolder
 from .compute import StudyResults, compute_study
@@ -112,7 +113,7 @@ class StudyRun:
     path: Path
     seconds: float
     headlines: list[str] = field(default_factory=list)
-    results: StudyResults | None = None
+    results: Any = None  # StudyResults (the active-wings study: its ActiveResults)
 
 
 def study_run(out: str | Path, quick: bool = False, progress: bool = True,

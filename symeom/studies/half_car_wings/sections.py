@@ -148,7 +148,7 @@ def _section_sensitivity(rep: HtmlReport, res: Any) -> None:
     s = res.sensitivity
     n = res.settings.grid_n
     cc, ce = s["critical_consistent"], s["critical_eom"]
-    marks = {c: (CONFIGURATIONS[c]["voff_f"], CONFIGURATIONS[c]["voff_r"])
+    marks = {c: ((CONFIGURATIONS[c] or {})["voff_f"], (CONFIGURATIONS[c] or {})["voff_r"])
              for c in ("C", "D", "E", "F")}
     best = res.optimum.get("best")
     av = s["a_v_m_s2"]

@@ -48,7 +48,7 @@ def _models(cache: bool = True) -> dict[str, Any]:
 
     store = default_cache() if cache else EquationCache(enabled=False)
     build = catalog.load_model("half_car_wings")
-    C = dict(CONFIGURATIONS["C"])
+    C = dict(CONFIGURATIONS["C"] or {})
     out = {}
     for key, opts in (("quasi-steady", {}), ("unsteady", {"unsteady": "jones"}),
                       ("damped hinge", {"unsteady": "jones", "hinge_damping": HINGE_DAMPING})):
@@ -59,8 +59,9 @@ def _models(cache: bool = True) -> dict[str, Any]:
 
 def _run(num: Any, t: np.ndarray, zin: np.ndarray, stall: bool) -> dict[str, Any]:
     fb = stall_feedback(num, u=SPEED_M_S)
-    kw = {"feedback": fb, "rtol": STALL_RTOL} if stall else {}
-    res = simulate(num, t, zin, inputs=["front_bump", "rear_bump"], u=SPEED_M_S, **kw)
+    options: dict[str, Any] = {"feedback": fb, "rtol": STALL_RTOL} if stall else {}
+    res = simulate(num, t, zin, inputs=["front_bump", "rear_bump"], params={"u": SPEED_M_S},
+                   **options)
     y = np.asarray(res.outputs)
     sig = dict(zip(res.output_labels, y, strict=True))
     beyond = time_beyond_stall(fb, y)
