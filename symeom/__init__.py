@@ -19,6 +19,8 @@ Data flows one way, and so do the imports of the stage packages::
     state_space.py     the one state-space record (LabelledStateSpace) of every stage
 """
 
+from typing import Any
+
 from . import analysis, items, numeric
 from .analysis import (
     CriticalSpeed,
@@ -100,7 +102,7 @@ from .state_space import LabelledStateSpace, StateSpaceLike
 from .symbolic import Equations, System, derive, mirror
 
 
-def report(system_or_equations, sweep=None, out=None, **kwargs):
+def report(system_or_equations: Any, sweep: Any = None, out: Any = None, **kwargs: Any) -> Any:
     """A report of a model (see :func:`symeom.studies.model_report.report`)."""
     from .studies.model_report import report as _report
 

@@ -249,7 +249,7 @@ def describe_model(spec: str) -> ModelDescription:
     return contract(spec).describe(spec.replace("-", "_"))
 
 
-def build(spec: str, **kwargs) -> System:
+def build(spec: str, **kwargs: Any) -> System:
     """Call the model function of ``spec`` with ``kwargs`` and check it gave a System.
 
     Raises
@@ -281,7 +281,7 @@ def _call(fn: Callable, spec: str, kwargs: dict) -> Any:
 
 
 def load_equations(spec: str, convention: str = "consistent", cache: Any = None,
-                   **kwargs) -> Equations:
+                   **kwargs: Any) -> Equations:
     """Equations of a model spec.
 
     The model's own ``<name>_equations`` is used if its module has one (e.g. the

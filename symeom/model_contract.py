@@ -239,7 +239,8 @@ def _check_parameters(parameters: Any, problems: list[str]) -> tuple[Parameter, 
     return tuple(parameters)
 
 
-def _check_presets(presets: Any, names: set[str], problems: list[str]):
+def _check_presets(presets: Any, names: set[str], problems: list[str]
+                   ) -> Mapping[str, Mapping[str, float]]:
     if presets is None:
         return _EMPTY
     if not isinstance(presets, Mapping):

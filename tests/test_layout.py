@@ -267,3 +267,14 @@ def test_normal_install_puts_models_under_symeom(tmp_path):
     first, second = check.stdout.split()
     assert Path(first).resolve().is_relative_to(target.resolve())
     assert second == "2"
+
+
+def test_the_package_ships_its_types():
+    """PEP 561: ``symeom/py.typed`` exists and is package data, so that a type checker
+    run on a user's code reads symeom's annotations (mypy checks them in CI)."""
+    conf = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]
+    assert (ROOT / "symeom" / "py.typed").is_file()
+    assert "py.typed" in conf["setuptools"]["package-data"]["symeom"]
+    checked = set(conf["mypy"]["files"])
+    assert {"symeom/analysis", "symeom/cli", "symeom/studies", "symeom/catalog.py",
+            "symeom/cache.py"} <= checked

@@ -33,10 +33,10 @@ class _FakeModel:
         wide = np.broadcast_arrays(*vals)
         return {p.name: v for p, v in zip(self.parameters, wide, strict=True)}
 
-    def state_space(self, **params: Any):  # pragma: no cover - abstract
+    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def ss(self, **params: Any):
+    def ss(self, **params: Any) -> Any:
         import control
 
         A, B, C, D = self.state_space(**params)
@@ -67,7 +67,7 @@ class FakeOscillator(_FakeModel):
     ]
     name = "oscillator"
 
-    def state_space(self, **params: Any):
+    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:
         v = self._values(params)
         m, c, k = v["m"], v["c"], v["k"]
         S = m.shape
@@ -113,7 +113,7 @@ class FakeBouncePitch(_FakeModel):
     ]
     name = "bounce_pitch"
 
-    def state_space(self, **params: Any):
+    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:
         v = self._values(params)
         m, I, a, b = v["m"], v["I"], v["a"], v["b"]
         kf, kr, cf, cr = v["kf"], v["kr"], v["cf"], v["cr"]
@@ -166,7 +166,7 @@ class FakeFlutter(_FakeModel):
     ]
     name = "flutter"
 
-    def state_space(self, **params: Any):
+    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:
         v = self._values(params)
         k, c, d, e, u = v["k"], v["c"], v["d"], v["e"], v["u"]
         S = k.shape

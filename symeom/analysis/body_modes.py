@@ -11,7 +11,7 @@ the rotation centres (:mod:`symeom.analysis.screw`) and the mode animations need
 from __future__ import annotations
 
 import warnings
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -52,7 +52,7 @@ class BodyModes:
     length: float
 
 
-def _values(eqs, params: dict) -> dict:
+def _values(eqs: Any, params: Mapping[str, Any]) -> dict:
     out = {p.symbol: to_sympy(p.default) for p in eqs.parameters}
     by_name = {p.name: p.symbol for p in eqs.parameters}
     for k, v in params.items():
@@ -61,7 +61,8 @@ def _values(eqs, params: dict) -> dict:
     return out
 
 
-def body_maps(eqs, coordinates=None, *, params: Mapping[str, Any] | None = None, **kwargs: float
+def body_maps(eqs: Any, coordinates: Sequence[str] | None = None, *,
+              params: Mapping[str, Any] | None = None, **kwargs: float
               ) -> tuple[list[str], np.ndarray, np.ndarray]:
     """``(bodies, locations, T)`` with ``T`` of shape (nbodies, 6, nq) at ``params``.
 
@@ -105,7 +106,8 @@ def body_maps(eqs, coordinates=None, *, params: Mapping[str, Any] | None = None,
     return names, locs, T
 
 
-def body_mode_motions(eqs, compiled=None, coordinates=None, *,
+def body_mode_motions(eqs: Any, compiled: Any = None, coordinates: Sequence[str] | None = None,
+                      *,
                       params: Mapping[str, Any] | None = None, **kwargs: float) -> BodyModes:
     """Every body's motion in every mode of ``eqs`` at ``params``.
 

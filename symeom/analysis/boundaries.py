@@ -82,7 +82,7 @@ def _hurwitz_det(coeffs: list, order: int) -> sp.Expr:
     return dm.domain.to_sympy(dm.det())
 
 
-def _positive_roots(expr, u) -> list[float]:
+def _positive_roots(expr: sp.Expr, u: sp.Symbol) -> list[float]:
     """Positive real roots of a polynomial in ``u`` by exact isolation (QQ[u]), to 1e-12."""
     if expr == 0 or not sp.sympify(expr).has(u):
         return []
@@ -97,7 +97,7 @@ def _positive_roots(expr, u) -> list[float]:
     return sorted(x for x in out if x > 0)
 
 
-def stability_boundaries(eqs, speed: str | None = None, values: dict | None = None,
+def stability_boundaries(eqs: Any, speed: str | None = None, values: dict | None = None,
                          check: bool = True) -> StabilityBoundaries:
     """Divergence and flutter boundaries in the speed, exactly (SymPy).
 
@@ -190,7 +190,7 @@ class CriticalSpeedCurve:
     speed_m_s: np.ndarray
     kind: list
 
-    def plot(self, x: str | None = None, ax=None):
+    def plot(self, x: str | None = None, ax: Any = None) -> tuple[Any, ...]:
         """Critical speed against one parameter; returns ``(fig, ax, lines)``."""
         import matplotlib.pyplot as plt
 

@@ -14,7 +14,7 @@ continuous there (a tracking swap would show as a jump).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -191,7 +191,8 @@ def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: 
     return sorted(found, key=lambda c: c.value)
 
 
-def _bracket(nearest, guess, a, b, ra, rb, xtol):
+def _bracket(nearest: Callable[[float, complex], complex], guess: Any, a: float, b: float,
+             ra: complex, rb: complex, xtol: float) -> Any:
     """Illinois regula falsi on the real part, bisecting every third step.
 
     Stops when the bracket is below ``xtol`` or its midpoint is so near the
@@ -224,7 +225,8 @@ def _bracket(nearest, guess, a, b, ra, rb, xtol):
     return lo + t * (hi - lo), rlo + t * (rhi - rlo)
 
 
-def _around(nearest, guess, mid, lo, hi, rlo, rhi):
+def _around(nearest: Callable[[float, complex], complex], guess: Any, mid: float,
+            lo: float, hi: float, rlo: complex, rhi: complex) -> Any:
     """The crossing from two resolved points just either side of ``mid`` (linear)."""
     step = (hi - lo) * 1e-6
     while step < hi - lo:
@@ -239,7 +241,9 @@ def _around(nearest, guess, mid, lo, hi, rlo, rhi):
     return lo + t * (hi - lo), rlo + t * (rhi - rlo)
 
 
-def _edge(nearest, x, branch, i0, i1, s0, s1, parameter, mode, xtol, neutral):
+def _edge(nearest: Callable[[float, complex], complex], x: np.ndarray, branch: np.ndarray,
+          i0: int, i1: int, s0: int, s1: int, parameter: str, mode: int, xtol: float,
+          neutral: float) -> Any:
     """Where a root enters (or leaves) the neutral band: bisection on its sign."""
     a, b = float(x[i0]), float(x[i1])
     sa, sb = branch[i0], branch[i1]
@@ -279,8 +283,9 @@ def _edge(nearest, x, branch, i0, i1, s0, s1, parameter, mode, xtol, neutral):
                     abs(root.imag) / (2 * np.pi) if oscillatory else 0.0, mode, (a, b))
 
 
-def _refine(nearest, x, branch, i0: int, i1: int, parameter: str, mode: int, xtol: float,
-            neutral: float) -> Crossing | None:
+def _refine(nearest: Callable[[float, complex], complex], x: np.ndarray, branch: np.ndarray,
+            i0: int, i1: int, parameter: str, mode: int, xtol: float, neutral: float
+            ) -> Crossing | None:
     a, b = float(x[i0]), float(x[i1])
     sa, sb = branch[i0], branch[i1]
     if sa.imag < 0 or sb.imag < 0:  # the lower member of a pair: its partner reports it

@@ -47,7 +47,7 @@ def zero_subspace(A: np.ndarray, rtol: float = 1e-11) -> np.ndarray:
     return basis
 
 
-def _split(A: np.ndarray):
+def _split(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
     """``(T, A_N, A_R, z)`` with ``T = [N, R]`` (see the module docstring)."""
     N = zero_subspace(A)
     z = N.shape[1]

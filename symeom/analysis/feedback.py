@@ -25,6 +25,7 @@ same relative tolerance.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -174,7 +175,9 @@ def simulate_with_feedback(lin: LinearSystem, t: np.ndarray, U: np.ndarray, x0: 
         du0, ddu = DUt[k], (DUt[k + 1] - DUt[k]) if foh else 0.0 * DUt[k]
         span = tb - ta
 
-        def rhs(tt, x, ta=ta, span=span, bu0=bu0, dbu=dbu, du0=du0, ddu=ddu):
+        def rhs(tt: float, x: np.ndarray, ta: float = ta, span: float = span,
+                bu0: np.ndarray = bu0, dbu: np.ndarray = dbu, du0: np.ndarray = du0,
+                ddu: np.ndarray = ddu) -> np.ndarray:
             th = (tt - ta) / span
             z = AC @ x
             y = z[n:] + du0 + th * ddu
@@ -208,8 +211,9 @@ _B = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
 _E = np.array([71 / 57600, 0.0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40])
 
 
-def _dopri_interval(rhs, ta: float, tb: float, x: np.ndarray, h: float, rtol: float,
-                    atol: float, k1: np.ndarray | None):
+def _dopri_interval(rhs: Callable[[float, np.ndarray], np.ndarray], ta: float, tb: float,
+                    x: np.ndarray, h: float, rtol: float, atol: float,
+                    k1: np.ndarray | None) -> Any:
     """Integrate from ``ta`` to ``tb`` with adaptive Dormand-Prince steps.
 
     Returns the state at ``tb``, the step to try next and the derivative there

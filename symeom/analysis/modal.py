@@ -318,7 +318,7 @@ class ModalTable:
         lines += [r"\bottomrule", r"\end{tabular}", r"\end{table}"]
         return "\n".join(lines)
 
-    def to_pandas(self):
+    def to_pandas(self) -> Any:
         """Return a ``pandas.DataFrame`` (index ``num`` from 1).
 
         Raises

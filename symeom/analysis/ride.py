@@ -169,7 +169,8 @@ class RmsResult:
         return f"RmsResult({body})"
 
 
-def _weight(weighting: str | Callable[[np.ndarray], np.ndarray] | None, f: np.ndarray):
+def _weight(weighting: str | Callable[[np.ndarray], np.ndarray] | None, f: np.ndarray
+            ) -> np.ndarray | float:
     if weighting is None:
         return np.ones_like(f, dtype=complex)
     if callable(weighting):

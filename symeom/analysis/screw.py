@@ -28,6 +28,7 @@ False).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -62,7 +63,7 @@ class ScrewAxis:
     out_of_phase: float
 
 
-def rotation_centre(location, translation, rotation, length: float = 1.0,
+def rotation_centre(location: Any, translation: Any, rotation: Any, length: float = 1.0,
                     rtol: float = 1e-9) -> ScrewAxis:
     """The screw axis of a body moving by ``translation`` and ``rotation``.
 
@@ -111,7 +112,7 @@ def rotation_centre(location, translation, rotation, length: float = 1.0,
     return ScrewAxis(r, th / nth, float(th @ d) / nth**2, False, True, spread)
 
 
-def rotation_centres(locations, motions, length: float = 1.0) -> list[list[ScrewAxis]]:
+def rotation_centres(locations: Any, motions: Any, length: float = 1.0) -> list[list[ScrewAxis]]:
     """:func:`rotation_centre` of every body (columns) in every mode (rows).
 
     Parameters

@@ -227,7 +227,7 @@ def critical_speed(
     if not low < high or n < 2:
         raise ValueError("need low < high and n >= 2")
 
-    def roots(u):
+    def roots(u: Any) -> tuple[np.ndarray, np.ndarray | None]:
         A = state_matrix(compiled, params={**params, speed: u})
         zeros = structural_zero_roots(A) if structural else None
         return finite_eigvals(A), zeros

@@ -44,7 +44,8 @@ class StallFeedback:
         Per wing: reference angle [rad], ``q S`` [N], linear slope [1/rad].
     """
 
-    def __init__(self, wings, model_outputs, alpha0, qS, cl_alpha, curves):
+    def __init__(self, wings: list[Any], model_outputs: list[str], alpha0: Any, qS: Any,
+                 cl_alpha: Any, curves: list[Any]) -> None:
         self.wings = [w.name for w in wings]
         self.inputs = [f"{signal_name(w.name)}_stall_lift" for w in wings]
         self.alpha_outputs = [f"{signal_name(w.name)}_alpha" for w in wings]
@@ -107,7 +108,7 @@ class StallFeedback:
         return out
 
 
-def _value(expr, values: dict) -> float:
+def _value(expr: Any, values: dict) -> float:
     v = sp.sympify(expr).xreplace(values)
     if v.free_symbols:
         names = ", ".join(sorted(s.name for s in v.free_symbols))

@@ -236,7 +236,7 @@ class SweepResult:
         return fig, (a1, a2), lines
 
 
-def _progress(total: int, enabled: bool):
+def _progress(total: int, enabled: bool) -> Any:
     if not enabled:
         return None
     try:

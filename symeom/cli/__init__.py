@@ -22,6 +22,7 @@ import os
 import sys
 import warnings
 from collections.abc import Sequence
+from typing import Any, NoReturn
 
 from .. import catalog
 from ..errors import ModelError
@@ -51,7 +52,7 @@ def _version() -> str:
 class _Parser(argparse.ArgumentParser):
     """argparse with one-line errors (``symeom derive: error: ... (see --help)``)."""
 
-    def error(self, message: str):  # noqa: D401 - argparse API
+    def error(self, message: str) -> NoReturn:  # noqa: D401 - argparse API
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
@@ -86,7 +87,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND",
                            parser_class=_Parser)
 
-    def model_args(sp_, optional=False, values=True):
+    def model_args(sp_: argparse.ArgumentParser, optional: bool = False,
+                   values: bool = True) -> None:
         sp_.add_argument("model", nargs="?" if optional else None, metavar="MODEL",
                          help="installed model (e.g. half_car_wings; see 'symeom models') "
                               "or a model file (my_car.py[:function])")
@@ -186,7 +188,8 @@ def _one_line(text: object) -> str:
     return " ".join(str(text).split())
 
 
-def _show_warning(message, category, filename, lineno, file=None, line=None):
+def _show_warning(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+                  file: Any = None, line: str | None = None) -> None:
     print(f"symeom: warning: {_one_line(message)}", file=sys.stderr)
 
 

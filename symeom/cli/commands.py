@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import itertools
 import math
 import os
@@ -16,6 +17,7 @@ import numpy as np
 
 from .. import catalog
 from ..errors import InertiaError, ModelError, ParameterError
+from ..symbolic.equations import Equations
 from .formatting import (
     equations_latex,
     equations_markdown,
@@ -151,7 +153,7 @@ class ModelCall:
             out["preset"] = self.preset
         return out
 
-    def equations(self, symbolic: Any, cache: bool):
+    def equations(self, symbolic: Any, cache: bool) -> Equations:
         try:
             return catalog.load_equations(self.spec, convention=self.args.convention,
                                           cache=cache, **self.kwargs(symbolic))
@@ -175,7 +177,7 @@ class ModelCall:
 
 
 # ----------------------------------------------------------------------------- commands
-def cmd_models(args) -> int:
+def cmd_models(args: argparse.Namespace) -> int:
     """``symeom models [MODEL]``."""
     names = catalog.model_names() if args.model is None else [args.model]
     if args.model is None:
@@ -197,8 +199,7 @@ def cmd_models(args) -> int:
         print("\n  name        default     unit        description")
         for p in params:
             star = " (symbolic by default)" if p.name in sym else ""
-            default = "-" if p.default is None else number(p.default)
-            print(f"  {p.name:<11} {default:<11} {p.unit or '-':<11} "
+            print(f"  {p.name:<11} {number(p.default):<11} {p.unit or '-':<11} "
                   f"{p.description}{star}")
         for key, values in info.presets.items():
             print(f"  preset {key}: {values_text(values, _units(name))}")
@@ -207,7 +208,7 @@ def cmd_models(args) -> int:
     return 0
 
 
-def cmd_derive(args) -> int:
+def cmd_derive(args: argparse.Namespace) -> int:
     """``symeom derive``: the closed-form equations."""
     call = ModelCall(args)
     eqs = call.equations(call.symbols(), cache=not args.no_cache)
@@ -254,7 +255,7 @@ def _check_swept_masses(call: ModelCall) -> None:
                                                   f"{values_text(point, call.units)}")
 
 
-def cmd_eig(args) -> int:
+def cmd_eig(args: argparse.Namespace) -> int:
     """``symeom eig``: modal tables over parameter values, each labelled with them."""
     from ..analysis import modal_table
 
@@ -293,7 +294,7 @@ def cmd_eig(args) -> int:
     return 0
 
 
-def _codegen_target(args, name: str) -> Path:
+def _codegen_target(args: argparse.Namespace, name: str) -> Path:
     """The module file: the one named by ``-o`` (replaced), or a new ``./<name>.py``.
 
     Checked (by creating and removing a temporary file beside it; missing folders are
@@ -319,7 +320,7 @@ def _codegen_target(args, name: str) -> Path:
     return out
 
 
-def cmd_codegen(args) -> int:
+def cmd_codegen(args: argparse.Namespace) -> int:
     """``symeom codegen``: one standalone module (or ``--all`` of ``codegen/``)."""
     from ..numeric import write_module
 
@@ -349,7 +350,7 @@ def cmd_codegen(args) -> int:
     return 0
 
 
-def cmd_study(args) -> int:
+def cmd_study(args: argparse.Namespace) -> int:
     """``symeom study half-car-wings|active-wings --out DIR``."""
     from ..studies import active_wings, half_car_wings
 
@@ -365,7 +366,7 @@ def cmd_study(args) -> int:
     return 0
 
 
-def cmd_report(args) -> int:
+def cmd_report(args: argparse.Namespace) -> int:
     """``symeom report MODEL --out DIR``: the report of any model."""
     res = run_report(args)
     for c in res.crossings:
@@ -376,7 +377,7 @@ def cmd_report(args) -> int:
     return 0
 
 
-def run_report(args):
+def run_report(args: argparse.Namespace) -> Any:
     """What ``symeom report`` computes and writes; the :class:`ModelReport`."""
     import inspect
 

@@ -8,6 +8,7 @@ and no network is needed (math is MathML, figures are made from the installed mo
 
 from __future__ import annotations
 
+import argparse
 import importlib.util
 import subprocess
 import sys
@@ -42,7 +43,7 @@ def docs_source(source: str | Path | None = None) -> Path:
     return folder
 
 
-def cmd_docs(args) -> int:
+def cmd_docs(args: argparse.Namespace) -> int:
     """``symeom docs [--open] [--source DIR] [--out DIR]``."""
     source = docs_source(args.source)
     missing = [m for m in _NEEDED if importlib.util.find_spec(m) is None]

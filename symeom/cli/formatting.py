@@ -13,7 +13,7 @@ from typing import Any
 
 import sympy as sp
 
-from ..symbolic.equations import decimal
+from ..symbolic.equations import Equations, decimal
 
 __all__ = ["decimal", "equations_latex", "equations_markdown", "equations_text", "number",
            "values_text"]
@@ -22,8 +22,11 @@ HOLONOMIC = ("M v' + C v + K q = F u + G u'  with v = q'", "y = Cq q + Cv v + Ca
 GENERAL = ("q' = R q + S v", "M v' + C v + K q = F u + G u'", "y = Cq q + Cv v + Ca v' + D u")
 
 
-def number(x: float, digits: int = 6) -> str:
-    """A parameter value as a reader writes it: ``1730``, ``0.005``, ``1.23e-07``."""
+def number(x: float | None, digits: int = 6) -> str:
+    """A parameter value as a reader writes it: ``1730``, ``0.005``, ``1.23e-07`` (``-``:
+    no value)."""
+    if x is None:
+        return "-"
     x = float(x)
     if x == 0:
         return "0"
@@ -46,7 +49,7 @@ def _signals(names: Sequence[str], units: Sequence[str]) -> str:
     return ", ".join(f"{n} [{u}]" if u else n for n, u in zip(names, units, strict=False))
 
 
-def _parameters_lines(eqs) -> list[str]:
+def _parameters_lines(eqs: Equations) -> list[str]:
     free = {s.name for s in eqs.free_symbols}
     shown = [p for p in eqs.parameters if p.name in free]
     if not shown:
@@ -56,7 +59,7 @@ def _parameters_lines(eqs) -> list[str]:
         + (f"  ({p.description})" if p.description else "") for p in shown]
 
 
-def _shown(eqs) -> list[str]:
+def _shown(eqs: Equations) -> list[str]:
     names = ["M", "C", "K", "F", "G"]
     if not eqs.is_holonomic:
         names = ["R", "S"] + names
@@ -82,7 +85,7 @@ def _matrix_block(name: str, m: sp.Matrix, width: int) -> list[str]:
     return out
 
 
-def equations_text(eqs, exact: bool = False, state_space: bool = False,
+def equations_text(eqs: Equations, exact: bool = False, state_space: bool = False,
                    width: int | None = None, title: str | None = None) -> str:
     """A terminal-readable page of the equations (pretty-printed matrices)."""
     width = width or shutil.get_terminal_size((100, 24)).columns
@@ -109,7 +112,7 @@ def equations_text(eqs, exact: bool = False, state_space: bool = False,
     return "\n".join(lines)
 
 
-def equations_markdown(eqs, exact: bool = False, state_space: bool = False,
+def equations_markdown(eqs: Equations, exact: bool = False, state_space: bool = False,
                        title: str | None = None) -> str:
     """Markdown with the matrices as LaTeX blocks (decimals unless ``exact``)."""
     conv = (lambda m: m) if exact else decimal
@@ -136,7 +139,7 @@ def equations_markdown(eqs, exact: bool = False, state_space: bool = False,
     return "\n".join(lines).rstrip() + "\n"
 
 
-def equations_latex(eqs, exact: bool = False,
+def equations_latex(eqs: Equations, exact: bool = False,
                     which: Sequence[str] = ("M", "C", "K", "F", "G")) -> str:
     """One LaTeX line: the coordinate vector and the chosen matrices."""
     if exact:

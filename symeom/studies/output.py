@@ -199,7 +199,7 @@ class InterruptGuard:
         self.deferred = False
         self._previous: Any = None  # the handler signal.signal() returned
 
-    def handler(self, signum, frame) -> None:
+    def handler(self, signum: int, frame: Any) -> None:
         self.interrupted = True
         if not self.deferred:
             raise KeyboardInterrupt
@@ -213,7 +213,7 @@ class InterruptGuard:
             self._previous = signal.signal(signal.SIGINT, self.handler)
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         if self._previous is not None:
             signal.signal(signal.SIGINT, self._previous)
 

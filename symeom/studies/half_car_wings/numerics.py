@@ -138,7 +138,7 @@ def batched_ride(num: Any, u_m_s: float, road_class: float = 5, n_frequencies: i
     return out
 
 
-def _interpolated_road(road_class: int, seed: int, length_m: float = 1000.0):
+def _interpolated_road(road_class: int, seed: int, length_m: float = 1000.0) -> Any:
     """An ISO 8608 road (thesis: L = 1000 m, B = 0.05 m) as a fast interpolating callable."""
     road = random_road(road_class, length=length_m, shortest_wavelength=0.05, seed=seed)
     x, z = road.sample(2**19)
