@@ -91,7 +91,7 @@ def returns_tuple(fn: ast.FunctionDef | ast.AsyncFunctionDef) -> bool:
     ann = fn.returns
     if ann is not None:
         text = ast.unparse(ann).strip("'\"")
-        if re.match(r"^(tuple|Tuple)\b", text) and not text.endswith(", ...]"):
+        if re.match(r"^(tuple|Tuple)\b", text) and ", ...]" not in text:
             return True  # a record of fixed length (``tuple[X, ...]`` is a sequence)
     return any(isinstance(r.value, ast.Tuple) and len(r.value.elts) >= 2
                for r in _own_returns(fn))

@@ -39,6 +39,7 @@ from typing import Any
 
 from .errors import ModelContractError, ModelError
 from .model_contract import ModelContract, ModelDescription, contract_of
+from .parameters import Parameter
 from .symbolic import Equations, System, derive
 from .user_code import run_user_code, user_code_error
 
@@ -234,7 +235,7 @@ def presets(spec: str) -> dict[str, dict]:
     return {k: dict(v) for k, v in contract(spec).presets.items()}
 
 
-def model_parameters(spec: str) -> tuple:
+def model_parameters(spec: str) -> tuple[Parameter, ...]:
     """The model's :class:`~symeom.parameters.Parameter` tuple (``PARAMETERS``; ``()`` if none)."""
     return contract(spec).parameters
 

@@ -2,7 +2,8 @@
 
 They are used by the tests and examples of :mod:`symeom.analysis` and document the
 interface: attributes ``states``, ``inputs``, ``outputs`` (lists of str), ``parameters``
-(objects with ``name``, ``default``, ``unit``) and methods ``state_space(**params)``,
+(:class:`~symeom.parameters.Parameter` records) and methods ``state_space(**params)``
+(a :class:`~symeom.state_space.LabelledStateSpace`),
 ``ss(**params)`` and ``eigenvalues(**params)`` that broadcast over array parameters.
 """
 
@@ -13,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from ..parameters import Parameter
+from ..state_space import LabelledStateSpace
 
 __all__ = ["FakeBouncePitch", "FakeFlutter", "FakeOscillator", "Parameter"]
 
@@ -33,7 +35,7 @@ class _FakeModel:
         wide = np.broadcast_arrays(*vals)
         return {p.name: v for p, v in zip(self.parameters, wide, strict=True)}
 
-    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:  # pragma: no cover - abstract
+    def state_space(self, **params: Any) -> LabelledStateSpace:  # pragma: no cover - abstract
         raise NotImplementedError
 
     def ss(self, **params: Any) -> Any:
@@ -67,7 +69,7 @@ class FakeOscillator(_FakeModel):
     ]
     name = "oscillator"
 
-    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:
+    def state_space(self, **params: Any) -> LabelledStateSpace:
         v = self._values(params)
         m, c, k = v["m"], v["c"], v["k"]
         S = m.shape
@@ -83,7 +85,7 @@ class FakeOscillator(_FakeModel):
         C[..., 2, :] = A[..., 1, :]
         D = np.zeros(S + (3, 1))
         D[..., 2, 0] = k / m
-        return A, B, C, D
+        return LabelledStateSpace.of_model(self, (A, B, C, D))
 
 
 class FakeBouncePitch(_FakeModel):
@@ -113,7 +115,7 @@ class FakeBouncePitch(_FakeModel):
     ]
     name = "bounce_pitch"
 
-    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:
+    def state_space(self, **params: Any) -> LabelledStateSpace:
         v = self._values(params)
         m, I, a, b = v["m"], v["I"], v["a"], v["b"]
         kf, kr, cf, cr = v["kf"], v["kr"], v["cf"], v["cr"]
@@ -146,7 +148,7 @@ class FakeBouncePitch(_FakeModel):
         C[..., 0, 0] = 1.0
         C[..., 1, 1] = 1.0
         D = np.zeros(S + (2, 2))
-        return A, B, C, D
+        return LabelledStateSpace.of_model(self, (A, B, C, D))
 
 
 class FakeFlutter(_FakeModel):
@@ -166,7 +168,7 @@ class FakeFlutter(_FakeModel):
     ]
     name = "flutter"
 
-    def state_space(self, **params: Any) -> tuple[np.ndarray, ...]:
+    def state_space(self, **params: Any) -> LabelledStateSpace:
         v = self._values(params)
         k, c, d, e, u = v["k"], v["c"], v["d"], v["e"], v["u"]
         S = k.shape
@@ -179,4 +181,4 @@ class FakeFlutter(_FakeModel):
         C = np.zeros(S + (1, 2))
         C[..., 0, 0] = 1.0
         D = np.zeros(S + (1, 1))
-        return A, B, C, D
+        return LabelledStateSpace.of_model(self, (A, B, C, D))

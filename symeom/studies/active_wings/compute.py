@@ -110,7 +110,8 @@ def _wing(u_m_s: float) -> dict:
     """Stall and servo numbers of the active car's wings at speed ``u``."""
     from ...catalog import model_parameters
 
-    p = {q.name: float(q.default) for q in model_parameters("half_car_active_wings")}
+    p = {q.name: float(q.default) for q in model_parameters("half_car_active_wings")
+         if q.default is not None}
     der = thesis_a2_derivatives(p["span"], p["chord"], p["alpha0"])
     return {"alpha0": p["alpha0"], "qS": 0.5 * p["rho"] * u_m_s**2 * p["span"] * p["chord"],
             "lift_slope": lift_slope({k: float(v) for k, v in der.items()}),
