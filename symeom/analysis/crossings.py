@@ -156,11 +156,11 @@ def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: 
 
     m = tracked.shape[1]
 
-    def nearest(xv: float, guess: complex) -> complex:
+    def nearest(xv: float, guess: complex) -> complex | None:
         at = {**fixed, parameter: float(xv)}
         s = nonzero_roots(np.asarray(state_matrix(compiled, params=at)))
         if s.size < m:  # the root is so near zero here that the rank tests count it there
-            return complex(np.nan)  # not tracked here
+            return None
         return complex(s[np.argmin(np.abs(s - guess))]) if s.size else complex(np.nan)
 
     found: list[Crossing] = []
@@ -191,7 +191,7 @@ def stability_crossings(compiled: Any, parameter: str, values: Any, *, neutral: 
     return sorted(found, key=lambda c: c.value)
 
 
-def _bracket(nearest: Callable[[float, complex], complex], guess: Any, a: float, b: float,
+def _bracket(nearest: Callable[[float, complex], complex | None], guess: Any, a: float, b: float,
              ra: complex, rb: complex, xtol: float) -> Any:
     """Illinois regula falsi on the real part, bisecting every third step.
 
@@ -225,7 +225,7 @@ def _bracket(nearest: Callable[[float, complex], complex], guess: Any, a: float,
     return lo + t * (hi - lo), rlo + t * (rhi - rlo)
 
 
-def _around(nearest: Callable[[float, complex], complex], guess: Any, mid: float,
+def _around(nearest: Callable[[float, complex], complex | None], guess: Any, mid: float,
             lo: float, hi: float, rlo: complex, rhi: complex) -> Any:
     """The crossing from two resolved points just either side of ``mid`` (linear)."""
     step = (hi - lo) * 1e-6
@@ -241,7 +241,7 @@ def _around(nearest: Callable[[float, complex], complex], guess: Any, mid: float
     return lo + t * (hi - lo), rlo + t * (rhi - rlo)
 
 
-def _edge(nearest: Callable[[float, complex], complex], x: np.ndarray, branch: np.ndarray,
+def _edge(nearest: Callable[[float, complex], complex | None], x: np.ndarray, branch: np.ndarray,
           i0: int, i1: int, s0: int, s1: int, parameter: str, mode: int, xtol: float,
           neutral: float) -> Any:
     """Where a root enters (or leaves) the neutral band: bisection on its sign."""
@@ -283,7 +283,7 @@ def _edge(nearest: Callable[[float, complex], complex], x: np.ndarray, branch: n
                     abs(root.imag) / (2 * np.pi) if oscillatory else 0.0, mode, (a, b))
 
 
-def _refine(nearest: Callable[[float, complex], complex], x: np.ndarray, branch: np.ndarray,
+def _refine(nearest: Callable[[float, complex], complex | None], x: np.ndarray, branch: np.ndarray,
             i0: int, i1: int, parameter: str, mode: int, xtol: float, neutral: float
             ) -> Crossing | None:
     a, b = float(x[i0]), float(x[i1])
