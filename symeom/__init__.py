@@ -96,7 +96,7 @@ from .model_contract import (
     model,
     model_equations,
 )
-from .numeric import NumericEquations, derive_numeric
+from .numeric import NumericEquations, derive_float_coefficients, derive_numeric
 from .parameters import Parameter, ParameterSet
 from .state_space import LabelledStateSpace, StateSpaceLike
 from .symbolic import Equations, System, derive, mirror
@@ -172,6 +172,7 @@ __all__ = [
     "critical_speed",
     "dc_gain",
     "derive",
+    "derive_float_coefficients",
     "derive_numeric",
     "frequency_response",
     "hankel_singular_values",

@@ -14,6 +14,7 @@ branch).
 from __future__ import annotations
 
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -30,7 +31,7 @@ ZERO = 1e-9
 class FloatStatics:
     """The static problem of one float derivation (see the module docstring)."""
 
-    def __init__(self, fa, part, dropped: list):
+    def __init__(self, fa: Any, part: Any, dropped: list[Any]) -> None:
         self.fa, self.part = fa, part
         self.dropped = {(id(p), r) for p, r in dropped}
         self.asm = fa.asm
@@ -41,39 +42,58 @@ class FloatStatics:
             return False
         return all(v == 0 for it in self.fa.elastic for v in it.record.known.values())
 
-    def reduced_hessian(self, item, lam: np.ndarray) -> tuple[np.ndarray, float]:
+    def reduced_hessian(self, item: Any, lam: np.ndarray) -> tuple[np.ndarray, float]:
         """The item's tangent stiffness for reaction ``lam`` in ``q``, ``sum T_i^T H_ij T_j``
         over its body blocks, and the size of its terms (for zero tests)."""
         nq = self.part.nq
-        out = np.zeros((nq, nq))
         if not np.any(lam):
-            return out, 0.0
-        T = self.part.T
+            return np.zeros((nq, nq)), 0.0
         blocks = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float)
-        size = 0.0
-        for i, j, blk in self.asm.square_blocks(blocks):
-            Ti, Tj = T[6 * i : 6 * i + 6], T[6 * j : 6 * j + 6]
-            if not (np.any(blk) and np.any(Ti) and np.any(Tj)):
-                continue
-            out += Ti.T @ blk @ Tj
-            size = max(size, np.abs(Ti).max() * np.abs(blk).max() * np.abs(Tj).max())
-        return out, size
+        index = self._moving_index
+        slot: dict[int, int] = {}
+        placed = []
+        for rb, cb, blk in blocks:
+            i, j = index.get(rb), index.get(cb)
+            if i is None or j is None:
+                continue  # ground, or a body the coordinates do not move
+            placed.append((slot.setdefault(i, len(slot)), slot.setdefault(j, len(slot)), blk))
+        if not placed:
+            return np.zeros((nq, nq)), 0.0
+        H = np.zeros((6 * len(slot), 6 * len(slot)))
+        for a, b, blk in placed:
+            H[6 * a : 6 * a + 6, 6 * b : 6 * b + 6] += blk
+        Tb = np.vstack([self._body_T[i] for i in slot])
+        t = float(np.abs(Tb).max())
+        return Tb.T @ H @ Tb, t * float(np.abs(H).max()) * t
 
-    def survives(self, item) -> bool:
-        """Whether the item's Hessian is non-zero in ``q`` (one unit reaction per row)."""
+    @cached_property
+    def _body_T(self) -> list[np.ndarray]:
+        T = self.part.T
+        return [T[6 * k : 6 * k + 6] for k in range(T.shape[0] // 6)]
+
+    @cached_property
+    def _moving_index(self) -> dict[str, int]:
+        """Index of every body that some coordinate moves, by name."""
+        return {b.name: k for k, b in enumerate(self.asm.bodies) if np.any(self._body_T[k])}
+
+    def survives(self, item: Any) -> bool:
+        """Whether the item's Hessian is non-zero in ``q``.
+
+        The Hessian is linear in the reaction, so it vanishes for every reaction exactly
+        when it vanishes at a generic one: one evaluation at fixed, unrelated weights
+        of the rows (a cancellation between rows there would need the weights to be
+        tuned to the geometry)."""
         if item.record.hessian is None:
             return False
-        for r in range(item.rows.shape[0]):
-            unit = np.zeros(item.rows.shape[0])
-            unit[r] = 1.0
-            h, size = self.reduced_hessian(item, unit)
-            if size and np.abs(h).max() > ZERO * size:
-                return True
-        return False
+        nrows = item.rows.shape[0]
+        generic = 0.5 + (np.arange(1, nrows + 1) * 0.6180339887498949) % 1.0
+        h, size = self.reduced_hessian(item, generic)
+        return bool(size and np.abs(h).max() > ZERO * size)
 
     # ------------------------------------------------------------ the elastic forces
     @cached_property
-    def _static_system(self):
+    def _static_system(self) -> tuple[dict[int, np.ndarray], list[tuple[Any, int]], np.ndarray,
+                                      np.ndarray]:
         T = self.part.T
         rhs = -(T.T @ self.fa.load)
         known, unknown = {}, []
@@ -111,7 +131,7 @@ class FloatStatics:
         if rank(np.column_stack([A, rhs])) > rank(A):
             self._unbalanced_part(A, rhs)
 
-    def _unbalanced_part(self, A, rhs) -> None:
+    def _unbalanced_part(self, A: np.ndarray, rhs: np.ndarray) -> None:
         x, *_ = np.linalg.lstsq(A, rhs, rcond=None)
         self._unbalanced(rhs - A @ x, np.abs(rhs).max())
 
