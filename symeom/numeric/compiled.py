@@ -39,6 +39,7 @@ from .runtime import Matrices, ModelSpec, NumericModel, StateSpaceMatrices
 
 __all__ = [
     "CompiledModel",
+    "LabelledNumericModel",
     "Matrices",
     "StateSpaceMatrices",
     "compile_equations",
@@ -47,7 +48,34 @@ __all__ = [
 ]
 
 
-class CompiledModel(NumericModel):
+class LabelledNumericModel(NumericModel):
+    """The runtime model whose ``state_space`` is the labelled record of every stage
+    (the float path's models are these; :class:`CompiledModel` is one)."""
+
+    # the runtime's StateSpaceMatrices (a generated module's own copy) with the labels
+    def state_space(  # type: ignore[override]
+            self, *args: object, **params: Any) -> LabelledStateSpace:
+        """Explicit state space ``x' = A x + B u``, ``y = C x + D u``, labelled.
+
+        The runtime's :meth:`~symeom.numeric.runtime.NumericModel.state_space` (the same
+        ``A (..., nx, nx)``, ``B``, ``C``, ``D``, states ``x = [q, v - M^-1 G u]``) as
+        the :class:`~symeom.state_space.LabelledStateSpace` of every stage: it unpacks
+        as ``A, B, C, D`` and names this model's (or subsystem's) states, inputs and
+        outputs.
+
+        Parameters
+        ----------
+        **params : float or array_like
+            Parameter values by name (SI units); missing ones take their defaults.
+
+        Returns
+        -------
+        LabelledStateSpace
+        """
+        return LabelledStateSpace.of_model(self, super().state_space(*args, **params))
+
+
+class CompiledModel(LabelledNumericModel):
     """A compiled numeric model of one :class:`~symeom.symbolic.equations.Equations`.
 
     Use :func:`compile_equations` (or ``Equations.compile()``) to build it.
@@ -92,27 +120,6 @@ class CompiledModel(NumericModel):
         """
         return [Parameter(*p) for p in self.parameter_table]
 
-    # the runtime's StateSpaceMatrices (a generated module's own copy) with the labels
-    def state_space(  # type: ignore[override]
-            self, *args: object, **params: Any) -> LabelledStateSpace:
-        """Explicit state space ``x' = A x + B u``, ``y = C x + D u``, labelled.
-
-        The runtime's :meth:`~symeom.numeric.runtime.NumericModel.state_space` (the same
-        ``A (..., nx, nx)``, ``B``, ``C``, ``D``, states ``x = [q, v - M^-1 G u]``) as
-        the :class:`~symeom.state_space.LabelledStateSpace` of every stage: it unpacks
-        as ``A, B, C, D`` and names this model's (or subsystem's) states, inputs and
-        outputs.
-
-        Parameters
-        ----------
-        **params : float or array_like
-            Parameter values by name (SI units); missing ones take their defaults.
-
-        Returns
-        -------
-        LabelledStateSpace
-        """
-        return LabelledStateSpace.of_model(self, super().state_space(*args, **params))
 
     def __reduce__(self) -> tuple[Callable[..., CompiledModel], tuple[None, str]]:
         # The kernels live in executed source: pickle only the source and rebuild from it

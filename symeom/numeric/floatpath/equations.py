@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from .._evaluation import MATRIX_NAMES
+from ..compiled import LabelledNumericModel
 from ..runtime import ModelSpec, NumericModel
 
 __all__ = ["NumericEquations"]
@@ -103,7 +104,7 @@ class NumericEquations:
             raise ValueError(f"unknown backend {backend!r}; available: 'numpy'")
         mats = tuple(np.array(getattr(self, n), dtype=float) for n in MATRIX_NAMES)
         zero = tuple(n for n, m in zip(MATRIX_NAMES, mats, strict=True) if not np.any(m))
-        return NumericModel(ModelSpec(
+        return LabelledNumericModel(ModelSpec(
             self.name, (), tuple(self.states), tuple(self.inputs), tuple(self.outputs),
             {n: m.shape for n, m in zip(MATRIX_NAMES, mats, strict=True)},
             {n: () for n in MATRIX_NAMES}, zero, lambda: mats))
