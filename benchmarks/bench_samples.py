@@ -74,6 +74,22 @@ DESCRIPTIONS = {
                           "the file's zero preloads"),
     "planar_loops": ("15 blocks pinned into planar loops", "mobility 1; independent "
                      "linearizer (slow test)"),
+    "yaw_plane_flex_steer": ("yaw plane, massless wheels on steer-compliance hinges",
+                             "hand virtual-work model (both conventions); bicycle with "
+                             "C / (1 + C (l + pt) / (k l^2))"),
+    "yaw_plane_roll_steer": ("yaw plane that rolls, roll-steer hinges", "hand virtual-work "
+                             "model; understeer + (tan ef + tan er) k_phi"),
+    "yaw_plane_flex_roll_steer": ("yaw plane: roll steer and steer compliance in series",
+                                  "hand virtual-work model (quasi-static and first-order "
+                                  "massless parts); steady turn"),
+    "roll_centre": ("full car on swing axles, anti-roll bars (mirrored)", "roll axis through "
+                    "the pivots (rotation centre); roll stiffness by hand; L/R decoupling"),
+    "quarter_car_planar_a_arm": ("planar A-arm corner under a lateral load, transient tyre",
+                                 "instant-centre kinematics by hand (4 geometries); Y / R "
+                                 "path-curvature stiffness"),
+    "gsxr": ("sports motorcycle (Sharp et al. 2004 GSX-R1000): rider, suspension, slip tyres",
+             "independent linearizer (lateral; all with the fork locked); Whipple limit "
+             "(Meijaard 2007); low-speed pendulum; Hamiltonian without damping"),
 }
 
 #: sample -> the symbolic parameters (default: all)
@@ -93,6 +109,15 @@ SYMBOLIC = {
     "full_car_steering": ("u", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "ct", "m", "Ix", "Iy",
                           "Iz"),
     "five_bar_pendulum": ("k1", "k2"),  # the file balances its own masses only
+    # a symbolic wheel mass is not zero: the massless wheels would become bodies
+    "yaw_plane_flex_steer": ("u", "a", "b", "cf", "cr", "ptf", "ptr", "ms", "Izs", "lf", "lr",
+                             "kf", "kr"),
+    # the geometry stays numeric (with it, 14 symbols: no result in 150 s)
+    "yaw_plane_flex_roll_steer": ("u", "cf", "cr", "ms", "Izs", "kf", "kr", "k_phi"),
+    # the suspension, tyre and inertia parameters (the geometry stays numeric)
+    "roll_centre": ("u", "m", "kf", "kr", "cf", "cr", "krf", "krr", "kt", "cfy", "cry", "muf",
+                    "mur", "Ix", "Iy", "Iz", "g"),
+    "quarter_car_planar_a_arm": ("u", "cf", "m", "mu", "ks", "cs", "kt", "ct", "Y", "g"),
 }
 
 
@@ -143,7 +168,7 @@ def measure(name: str, limit_s: float) -> dict:
 
 #: Samples whose float-path derivation (``symeom.derive_numeric``) is timed as well.
 FLOAT_PATH = ("full_car_a_arm_pushrod", "full_car_a_arm", "full_car_a_arm_diff",
-              "full_car_steering")
+              "full_car_steering", "gsxr")
 
 
 def _float_path(build) -> dict:
@@ -219,8 +244,9 @@ def markdown(res: dict) -> str:
             lines.append(f"- `{name}`: {', '.join(f'`{n}`' for n in names)}")
     floats = [(n, e["float"]) for n, e in res["samples"].items() if "float" in e]
     if floats:
-        lines += ["", "The float path (`symeom.derive_numeric`, NumPy) of the largest cars, "
-                      "against the exact path with numbers (the table's 'numeric'):", ""]
+        lines += ["", "The float path (`symeom.derive_numeric`, NumPy) of the largest cars "
+                      "and `gsxr`, against the exact path with numbers (the table's "
+                      "'numeric'):", ""]
         for name, f in floats:
             lines.append(f"- `{name}`: " + (f"refused ({f['error']})" if "error" in f else
                          f"{s(f['s'])}, K differs from the exact path's by "
@@ -228,6 +254,9 @@ def markdown(res: dict) -> str:
     lines += ["", f"Times: one derivation each in a fresh process after a warm-up, SymPy cache "
                   f"cleared ({res['wall_s']:.0f} s in all), `nproc` = {m['nproc']}, load "
                   f"average {m['load_average']} at the start: a shared, noisy machine."]
+    for r in res.get("remeasured", []):
+        lines[-1] += (f"  Re-measured alone (`--only`): {', '.join(f'`{n}`' for n in r['only'])}, "
+                      f"load average {r['load_average']} at its start.")
     return "\n".join(lines) + "\n"
 
 
@@ -243,6 +272,11 @@ def main(argv=None) -> int:
         old = json.loads(path.read_text())
         res["samples"] = {**old["samples"], **res["samples"]}
         res["wall_s"] += old.get("wall_s", 0.0)
+        # the footer's machine is the full run's; say when the re-measured rows ran
+        res["remeasured"] = [r for r in old.get("remeasured", []) if r["only"] != args.only]
+        res["remeasured"].append({"only": args.only,
+                                  "load_average": res["machine"]["load_average"]})
+        res["machine"] = old["machine"]
     write_json(path, res)
     out = HERE.parent / "docs" / "benchmarks" / "eom-samples.md"
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -21,6 +21,7 @@ import sympy as sp
 from ..errors import ModelError, ModelWarning
 from ..parameters import to_sympy
 from ._core import model_parameters
+from .deflation import nonzero_modes
 from .modal import modal_order
 
 __all__ = ["BodyModes", "body_mode_motions"]
@@ -107,7 +108,7 @@ def body_maps(eqs: Any, coordinates: Sequence[str] | None = None, *,
 
 
 def body_mode_motions(eqs: Any, compiled: Any = None, coordinates: Sequence[str] | None = None,
-                      *,
+                      *, deflate: bool = False,
                       params: Mapping[str, Any] | None = None, **kwargs: float) -> BodyModes:
     """Every body's motion in every mode of ``eqs`` at ``params``.
 
@@ -119,6 +120,9 @@ def body_mode_motions(eqs: Any, compiled: Any = None, coordinates: Sequence[str]
         ``eqs.compile()`` (compiled again when not given).
     coordinates : list, optional
         The coordinate specs of the derivation (see :func:`body_maps`).
+    deflate : bool, default False
+        Leave out the structural zero roots (rigid-body positions, headings): the
+        modes of :func:`~symeom.analysis.deflation.nonzero_modes` only.
     params : mapping, optional
         Parameter values (the others at their defaults).
     **kwargs
@@ -133,7 +137,10 @@ def body_mode_motions(eqs: Any, compiled: Any = None, coordinates: Sequence[str]
     compiled = eqs.compile() if compiled is None else compiled
     names, locs, T = body_maps(eqs, coordinates, params=params)
     A = np.asarray(compiled.state_space(**params).A, dtype=float)
-    lam, V = np.linalg.eig(A)
+    if deflate:
+        lam, V, _ = nonzero_modes(A)
+    else:
+        lam, V = np.linalg.eig(A)
     order = modal_order(lam)
     lam, V = lam[order], V[:, order]
     nq = T.shape[2]

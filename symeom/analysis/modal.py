@@ -24,6 +24,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ._core import model_parameters, state_matrix
+from .deflation import nonzero_roots
 
 __all__ = [
     "ModalRow",
@@ -356,7 +357,7 @@ def _eigvals_unbatched(sys: Any, what: str, params: Mapping[str, Any]) -> np.nda
     return np.linalg.eigvals(A)
 
 
-def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL,
+def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, deflate: bool = False,
                 params: Mapping[str, Any] | None = None, **kwargs: Any
                 ) -> ModalTable:
     """Eigenvalue table (thesis Tables B.1-B.4 conventions) of a linear system.
@@ -368,6 +369,10 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL,
     imag_tol : float
         Roots with ``|Im(s)| <= imag_tol`` (default 1e-10, the thesis value) are real:
         NaN natural frequency, damping ratio and period.
+    deflate : bool, default False
+        Leave out the structural zero roots (rigid-body positions, headings, which
+        rounding shows as roots of order ``sqrt(eps ||A||)``): the rows of
+        :func:`~symeom.analysis.deflation.nonzero_roots` only.
     params : mapping, optional
         Scalar parameter values of a compiled model (e.g. ``u=50``).
     **kwargs
@@ -391,6 +396,12 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL,
     (0.1, 5.0)
     """
     params = model_parameters(modal_table, sys_or_compiled, params, kwargs, locals())
-    s = _eigvals_unbatched(sys_or_compiled, "modal_table", params)
+    if deflate:
+        A = state_matrix(sys_or_compiled, params=params)
+        if A.ndim > 2:
+            _eigvals_unbatched(sys_or_compiled, "modal_table", params)  # the error
+        s = nonzero_roots(A)
+    else:
+        s = _eigvals_unbatched(sys_or_compiled, "modal_table", params)
     s = s[modal_order(s, imag_tol)]
     return ModalTable(s, dict(params), imag_tol)

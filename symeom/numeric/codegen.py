@@ -43,6 +43,8 @@ from ..errors import ParameterError
 from ..parameters import Parameter, item_symbols
 from ..symbolic.equations import Equations
 from ..symbolic.speed import speed_polynomial
+from ._condition_checks import CONDITION_RUNTIME
+from ._condition_source import condition_source
 from ._evaluation import (
     _RESERVED,
     _block,
@@ -55,7 +57,7 @@ from ._evaluation import (
     _sort_eigenvalues,
     _split_columns,
 )
-from .eigen import _balanced, _deflated_one, _eigvals_deflated
+from .eigen import _balanced, _deflated_one, _deflation, _eigvals_deflated
 from .runtime import (
     MATRIX_NAMES,
     Matrices,
@@ -74,6 +76,7 @@ _RUNTIME = (
     _errors.NonFiniteError,
     _errors.SingularMassError,
     _errors.InertiaError,
+    _errors.MaterialError,
     _errors.ModelWarning,
     _errors.BadPointsWarning,
     Matrices,
@@ -84,12 +87,14 @@ _RUNTIME = (
     _positive_definite,
     _sort_eigenvalues,
     _balanced,
+    _deflation,
     _deflated_one,
     _eigvals_deflated,
     _split_columns,
     _real_values,
     _singular_scaled,
     _mass_problems,
+    *CONDITION_RUNTIME,
     _NumericCore,
     ModelSpec,
     NumericModel,
@@ -120,11 +125,9 @@ class _Printer(NumPyPrinter):
 
 
 class _Argument(NamedTuple):
-    """A model parameter (the one :class:`~symeom.parameters.Parameter` record) and the
-    Python identifier it has in the generated code (``_p3`` for a name that is not one)."""
-
+    """A :class:`~symeom.parameters.Parameter` and its identifier in the generated code."""
     parameter: Parameter
-    ident: str
+    ident: str  # the name, or _p3 for a name that is not an identifier
 
     def __getattr__(self, field: str) -> Any:  # name, default, unit, description
         return getattr(self.parameter, field)
@@ -405,13 +408,15 @@ def _source(eqs: Equations, *, allow_undeclared: bool, speed: str | None = "u") 
     out.append(f"_ZERO = {tuple(zero)!r}")
     out.append(f"_SPEED_POWERS = {speed_powers!r}")
     out.append(f"_UNUSED = {tuple(dropped_symbols(eqs, table))!r}")
-    out += ["", ""]
+    conditions, ckernel = condition_source(eqs, table, printer)
+    out += [*conditions, "", ""]
     out.append(_runtime_source().rstrip())
     out += ["", ""]
     out += kernel
     out += ["", ""]
     out += skernel
     out += ["", ""]
+    out += [*ckernel, "", ""]
     out.append(_API)
     text = "\n".join(out).rstrip() + "\n"
     compile(text, "<symeom generated>", "exec")  # fail here, not at import, on a bug

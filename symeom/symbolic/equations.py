@@ -25,6 +25,7 @@ import sympy as sp
 from ..parameters import Parameter
 from ..state_space import LabelledStateSpace
 from .blocks import canonical
+from .conditions import substituted
 from .linalg import diagonal_blocks, solve_exact
 from .preload import Statics, item_preloads, statics_of
 
@@ -89,7 +90,7 @@ class Equations:
     M, C, K, F, G : sympy.Matrix
         Dynamic matrices (shapes nv x nv, nv x nv, nv x nq, nv x nu, nv x nu).
     R, S : sympy.Matrix
-        Kinematic matrices (nq x nq, nq x nv).
+        Kinematic matrices (nq x nq, nq x nv): ``q' = R q + S v + Fq u``.
     Cq, Cv, Ca, D : sympy.Matrix
         Output matrices (ny x nq, ny x nv, ny x nv, ny x nu).
     parameters : list of Parameter
@@ -106,10 +107,18 @@ class Equations:
     statics : Statics or None
         The derivation's static problem (solved lazily); ``None``: rebuilt from
         ``system`` when :attr:`preloads` is first asked for.
+    Fq : sympy.Matrix
+        Kinematics' input (nq x nu); zero unless an input drives a massless coordinate.
     substitutions : tuple of dict
         The replacements :meth:`subs` applied since the derivation, in order;
         :attr:`preloads` applies them too, so every derived quantity of a
         substituted copy agrees with its matrices.
+    conditions : tuple of Condition
+        What the items require of their symbolic fields (a thickness ``t`` positive,
+        a Poisson ratio in ``(-1, 0.5]``, an inertia matrix positive semi-definite;
+        :class:`~symeom.items.api.Condition`): :meth:`subs` refuses numbers that
+        violate them, and compiled models and generated modules refuse such
+        parameter values, naming the item, the field and the value.
     """
 
     name: str
@@ -138,6 +147,11 @@ class Equations:
     system: System | None = field(default=None, repr=False, compare=False)
     statics: Statics | None = field(default=None, repr=False, compare=False)
     substitutions: tuple[dict, ...] = field(default=(), repr=False, compare=False)
+    conditions: tuple = field(default=(), repr=False, compare=False)
+    Fq: sp.Matrix = None  # None: zero (set in __post_init__)
+
+    def __post_init__(self) -> None:
+        self.Fq = sp.zeros(self.R.rows, self.F.cols) if self.Fq is None else self.Fq
 
     @cached_property
     def preloads(self) -> dict[str, sp.Matrix]:
@@ -192,10 +206,9 @@ class Equations:
         return ordered + rest
 
     def matrices(self) -> dict[str, sp.Matrix]:
-        """All matrices by name: M, C, K, F, G, R, S, Cq, Cv, Ca, D."""
-        return {
-            n: getattr(self, n) for n in ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
-        }
+        """All matrices by name: M, C, K, F, G, R, S, Fq, Cq, Cv, Ca, D."""
+        names = ("M", "C", "K", "F", "G", "R", "S", "Fq", "Cq", "Cv", "Ca", "D")
+        return {n: getattr(self, n) for n in names}
 
     # --------------------------------------------------------------- forms
     def descriptor(self) -> Descriptor:
@@ -218,14 +231,14 @@ class Equations:
         if self.G.is_zero_matrix:
             E = sp.diag(sp.eye(nq), self.M)
             A = _blocks([[self.R, self.S], [-self.K, -self.C]])
-            B = Z(nq, nu).col_join(self.F) if nu else Z(nq + nv, 0)
+            B = self.Fq.col_join(self.F) if nu else Z(nq + nv, 0)
             states = self.states
         else:
             E = sp.diag(sp.eye(nq), Z(nv, nv), sp.eye(nv))
             A = _blocks([[self.R, self.S, Z(nq, nv)],
                          [Z(nv, nq), -self.M, sp.eye(nv)],
                          [-self.K, -self.C, Z(nv, nv)]])
-            B = sp.Matrix.vstack(Z(nq, nu), self.G, self.F)
+            B = sp.Matrix.vstack(self.Fq, self.G, self.F)
             states = self.states + [f"{s}_momentum" for s in self.speeds]
         if self.Ca.is_zero_matrix:
             Cx = self.Cq.row_join(self.Cv) if ny else Z(0, nq + nv)
@@ -285,11 +298,11 @@ class Equations:
             return m.applyfunc(lambda e: canonical(e) if e != 0 and small else e)
 
         if MG.is_zero_matrix:
-            B = sp.Matrix.vstack(sp.zeros(nq, nu), MF)
+            B = sp.Matrix.vstack(self.Fq, MF)
             D = self.D + (clean(self.Ca * MF) if not self.Ca.is_zero_matrix else
                           sp.zeros(*self.D.shape))
         else:
-            B = clean(sp.Matrix.vstack(self.S * MG, MF - MC * MG))
+            B = clean(sp.Matrix.vstack(self.S * MG + self.Fq, MF - MC * MG))
             # y = Cq q + Cv v + Ca v' + D u, with v = x2 + MG u and v' = -MK q - MC v + MF u
             D = clean(self.D + (self.Cv - self.Ca * MC) * MG + self.Ca * MF)
         if self.Ca.is_zero_matrix:
@@ -319,6 +332,10 @@ class Equations:
             not a real number or expression (a string, say).
         NonFiniteError
             For NaN or infinity.
+        ModelError
+            (the item's own subclass: ``MaterialError``, ``InertiaError`` ...) for a
+            value that violates one of the items' :attr:`conditions`, such as a
+            negative thickness, naming the item and the field.
         """
         from ..errors import ParameterError
         from ..parameters import item_symbols, to_sympy
@@ -345,10 +362,11 @@ class Equations:
             raise ParameterError(
                 None, f"model {self.name!r}: subs: unknown symbol(s) {', '.join(sorted(unknown))};"
                       f" the model's symbols are {', '.join(sorted(own)) or '(none)'}")
+        conditions = substituted(self.conditions, rep)
         new = {n: m.xreplace(rep) for n, m in self.matrices().items()}
         names = {s.name for s in rep}
         kept = [p for p in self.parameters if p.name not in names]
-        return replace(self, **new, parameters=kept,
+        return replace(self, **new, parameters=kept, conditions=conditions,
                        substitutions=(*self.substitutions, rep))
 
     def defaults(self) -> dict[sp.Symbol, float | None]:
@@ -425,7 +443,7 @@ class Equations:
         lines.append("Outputs: " + ", ".join(f"`{c}`" for c in self.outputs))
         lines.append("")
         for n, m in self.matrices().items():
-            if m.shape[0] and m.shape[1] and not (n in ("R",) and m.is_zero_matrix):
+            if m.shape[0] and m.shape[1] and not (n in ("R", "Fq") and m.is_zero_matrix):
                 if self.is_holonomic and n in ("R", "S"):
                     continue
                 lines += ["$$", rf"\mathbf{{{n}}} = " + sp.latex(m), "$$", ""]
