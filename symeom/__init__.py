@@ -15,7 +15,11 @@ Data flows one way, and so do the imports of the stage packages::
     catalog.py finds and loads the installed models (symeom.models)
     cli/       the symeom command
     model_contract.py  what a model file declares (@model), checked once
+    parameters.py      the one parameter record (Parameter) of every stage
+    state_space.py     the one state-space record (LabelledStateSpace) of every stage
 """
+
+from typing import Any
 
 from . import analysis, items, numeric
 from .analysis import (
@@ -94,10 +98,11 @@ from .model_contract import (
 )
 from .numeric import NumericEquations, derive_float_coefficients, derive_numeric
 from .parameters import Parameter, ParameterSet
+from .state_space import LabelledStateSpace, StateSpaceLike
 from .symbolic import Equations, System, derive, mirror
 
 
-def report(system_or_equations, sweep=None, out=None, **kwargs):
+def report(system_or_equations: Any, sweep: Any = None, out: Any = None, **kwargs: Any) -> Any:
     """A report of a model (see :func:`symeom.studies.model_report.report`)."""
     from .studies.model_report import report as _report
 
@@ -124,6 +129,7 @@ __all__ = [
     "InertiaError",
     "Item",
     "Joint",
+    "LabelledStateSpace",
     "LiftCurve",
     "Link",
     "Load",
@@ -150,6 +156,7 @@ __all__ = [
     "Sensor",
     "SingularMassError",
     "Spring",
+    "StateSpaceLike",
     "StaticEquilibriumError",
     "SweepResult",
     "System",

@@ -34,11 +34,12 @@ import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from types import ModuleType
+from types import MappingProxyType, ModuleType
 from typing import Any
 
 from .errors import ModelContractError, ModelError
 from .model_contract import ModelContract, ModelDescription, contract_of
+from .parameters import Parameter
 from .symbolic import Equations, System, derive
 from .user_code import run_user_code, user_code_error
 
@@ -96,7 +97,7 @@ def _from_file(target: str, func: str) -> Callable:
     if spec is None or spec.loader is None:
         raise ModelNotFound(None, f"cannot load {target} as a Python file")
     module = importlib.util.module_from_spec(spec)
-    module.__symeom_stamp__ = stamp
+    module.__dict__["__symeom_stamp__"] = stamp
     sys.modules[name] = module
     try:
         spec.loader.exec_module(module)
@@ -234,7 +235,7 @@ def presets(spec: str) -> dict[str, dict]:
     return {k: dict(v) for k, v in contract(spec).presets.items()}
 
 
-def model_parameters(spec: str) -> tuple:
+def model_parameters(spec: str) -> tuple[Parameter, ...]:
     """The model's :class:`~symeom.parameters.Parameter` tuple (``PARAMETERS``; ``()`` if none)."""
     return contract(spec).parameters
 
@@ -249,7 +250,7 @@ def describe_model(spec: str) -> ModelDescription:
     return contract(spec).describe(spec.replace("-", "_"))
 
 
-def build(spec: str, **kwargs) -> System:
+def build(spec: str, **kwargs: Any) -> System:
     """Call the model function of ``spec`` with ``kwargs`` and check it gave a System.
 
     Raises
@@ -271,7 +272,7 @@ def _call(fn: Callable, spec: str, kwargs: dict) -> Any:
         try:
             sig = inspect.signature(fn).parameters
         except (TypeError, ValueError):
-            sig = {}
+            sig = MappingProxyType({})
         takes_any = any(p.kind == p.VAR_KEYWORD for p in sig.values())
         extra = sorted(k for k in kwargs if k not in sig and not takes_any)
         if extra:
@@ -281,7 +282,7 @@ def _call(fn: Callable, spec: str, kwargs: dict) -> Any:
 
 
 def load_equations(spec: str, convention: str = "consistent", cache: Any = None,
-                   **kwargs) -> Equations:
+                   **kwargs: Any) -> Equations:
     """Equations of a model spec.
 
     The model's own ``<name>_equations`` is used if its module has one (e.g. the

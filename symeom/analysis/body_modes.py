@@ -11,13 +11,16 @@ the rotation centres (:mod:`symeom.analysis.screw`) and the mode animations need
 from __future__ import annotations
 
 import warnings
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import sympy as sp
 
 from ..errors import ModelError, ModelWarning
 from ..parameters import to_sympy
+from ._core import model_parameters
 from .deflation import nonzero_modes
 from .modal import modal_order
 
@@ -50,7 +53,7 @@ class BodyModes:
     length: float
 
 
-def _values(eqs, params: dict) -> dict:
+def _values(eqs: Any, params: Mapping[str, Any]) -> dict:
     out = {p.symbol: to_sympy(p.default) for p in eqs.parameters}
     by_name = {p.name: p.symbol for p in eqs.parameters}
     for k, v in params.items():
@@ -59,7 +62,8 @@ def _values(eqs, params: dict) -> dict:
     return out
 
 
-def body_maps(eqs, coordinates=None, **params: float
+def body_maps(eqs: Any, coordinates: Sequence[str] | None = None, *,
+              params: Mapping[str, Any] | None = None, **kwargs: float
               ) -> tuple[list[str], np.ndarray, np.ndarray]:
     """``(bodies, locations, T)`` with ``T`` of shape (nbodies, 6, nq) at ``params``.
 
@@ -73,6 +77,7 @@ def body_maps(eqs, coordinates=None, **params: float
         (chosen coordinates or condensed massless coordinates): their map to the
         bodies is not kept.
     """
+    params = model_parameters(body_maps, eqs, params, kwargs, locals())
     from ..symbolic.assembly import assemble
     from ..symbolic.reduction import default_preference, partition
 
@@ -102,8 +107,9 @@ def body_maps(eqs, coordinates=None, **params: float
     return names, locs, T
 
 
-def body_mode_motions(eqs, compiled=None, coordinates=None, *, deflate: bool = False,
-                      **params: float) -> BodyModes:
+def body_mode_motions(eqs: Any, compiled: Any = None, coordinates: Sequence[str] | None = None,
+                      *, deflate: bool = False,
+                      params: Mapping[str, Any] | None = None, **kwargs: float) -> BodyModes:
     """Every body's motion in every mode of ``eqs`` at ``params``.
 
     Parameters
@@ -117,15 +123,19 @@ def body_mode_motions(eqs, compiled=None, coordinates=None, *, deflate: bool = F
     deflate : bool, default False
         Leave out the structural zero roots (rigid-body positions, headings): the
         modes of :func:`~symeom.analysis.deflation.nonzero_modes` only.
-    **params
+    params : mapping, optional
         Parameter values (the others at their defaults).
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
     BodyModes
     """
+    params = model_parameters(body_mode_motions, eqs, params, kwargs, locals())
     compiled = eqs.compile() if compiled is None else compiled
-    names, locs, T = body_maps(eqs, coordinates, **params)
+    names, locs, T = body_maps(eqs, coordinates, params=params)
     A = np.asarray(compiled.state_space(**params).A, dtype=float)
     if deflate:
         lam, V, _ = nonzero_modes(A)

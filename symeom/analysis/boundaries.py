@@ -17,12 +17,15 @@ their positive real roots are the candidate critical speeds.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
+
+from ._core import model_parameters
 
 __all__ = [
     "CriticalSpeedCurve", "StabilityBoundaries", "critical_speed_curve", "stability_boundaries",
@@ -79,7 +82,7 @@ def _hurwitz_det(coeffs: list, order: int) -> sp.Expr:
     return dm.domain.to_sympy(dm.det())
 
 
-def _positive_roots(expr, u) -> list[float]:
+def _positive_roots(expr: sp.Expr, u: sp.Symbol) -> list[float]:
     """Positive real roots of a polynomial in ``u`` by exact isolation (QQ[u]), to 1e-12."""
     if expr == 0 or not sp.sympify(expr).has(u):
         return []
@@ -94,7 +97,7 @@ def _positive_roots(expr, u) -> list[float]:
     return sorted(x for x in out if x > 0)
 
 
-def stability_boundaries(eqs, speed: str | None = None, values: dict | None = None,
+def stability_boundaries(eqs: Any, speed: str | None = None, values: dict | None = None,
                          check: bool = True) -> StabilityBoundaries:
     """Divergence and flutter boundaries in the speed, exactly (SymPy).
 
@@ -187,7 +190,7 @@ class CriticalSpeedCurve:
     speed_m_s: np.ndarray
     kind: list
 
-    def plot(self, x: str | None = None, ax=None):
+    def plot(self, x: str | None = None, ax: Any = None) -> tuple[Any, ...]:
         """Critical speed against one parameter; returns ``(fig, ax, lines)``."""
         import matplotlib.pyplot as plt
 
@@ -204,7 +207,9 @@ class CriticalSpeedCurve:
 
 
 def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
-                         high: float = 300.0, **path: Any) -> CriticalSpeedCurve:
+                         high: float = 300.0,
+                         params: Mapping[str, Any] | None = None, **kwargs: Any
+                         ) -> CriticalSpeedCurve:
     """Maximum safe (critical) speed along a path of parameter values.
 
     Parameters
@@ -213,8 +218,11 @@ def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
     speed : str, default "u"
     low, high : float
         Speed range searched [m/s].
-    **path
+    params : mapping, optional
         Parameter values: 1-D arrays of one common length (the path), or scalars.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -230,6 +238,7 @@ def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
     >>> bool(curve.speed_m_s[1] > curve.speed_m_s[0])
     True
     """
+    path = model_parameters(critical_speed_curve, compiled, params, kwargs, locals())
     from .stability import critical_speed
 
     arrays = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in path.items()}
@@ -239,7 +248,7 @@ def critical_speed_curve(compiled: Any, *, speed: str = "u", low: float = 1.0,
     kinds = []
     for i in range(n):
         c = critical_speed(compiled, speed=speed, low=low, high=high,
-                           **{k: float(a[i]) for k, a in arrays.items()})
+                           params={k: float(a[i]) for k, a in arrays.items()})
         speeds[i] = c.speed_m_s if c.found else np.nan
         kinds.append(c.kind)
     return CriticalSpeedCurve(arrays, speeds, kinds)

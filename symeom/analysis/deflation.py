@@ -24,6 +24,7 @@ compiled models' eigenvalues.  This module builds on that count ``z``:
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -32,7 +33,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ..errors import ModelError
 from ..numeric.eigen import _deflation
-from ._core import linear_system
+from ._core import linear_system, model_parameters
 
 __all__ = ["nonzero_modes", "nonzero_roots", "steady_state_gain", "structural_zero_count",
            "zero_subspace"]
@@ -161,7 +162,8 @@ def nonzero_modes(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
     return roots, V[:, cols[np.argsort(rows)]], z
 
 
-def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8, **params: Any
+def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8,
+                      params: Mapping[str, Any] | None = None, **kwargs: Any
                       ) -> np.ndarray:
     """Steady-state gain (outputs x inputs), structural zero roots removed when they
     do not reach the outputs (EoM: the gain of the minimal realization).
@@ -171,8 +173,11 @@ def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8, **params: Any
     sys_or_compiled : control.StateSpace or compiled model
     rtol : float
         A Markov parameter ``C_N A_N^j B_N`` below ``rtol (|C| |B| + |D|)`` is zero.
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Raises
     ------
@@ -188,7 +193,8 @@ def steady_state_gain(sys_or_compiled: Any, *, rtol: float = 1e-8, **params: Any
     >>> steady_state_gain(sys).tolist()
     [[0.5]]
     """
-    lin = linear_system(sys_or_compiled, None, None, **params)
+    params = model_parameters(steady_state_gain, sys_or_compiled, params, kwargs, locals())
+    lin = linear_system(sys_or_compiled, None, None, params=params)
     A, B, C, D = (np.asarray(m, dtype=float) for m in (lin.A, lin.B, lin.C, lin.D))
     T, Ti, A_N, A_R, z = _split(A)
     Bt = Ti @ B

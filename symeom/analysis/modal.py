@@ -16,13 +16,14 @@ Conventions follow the thesis Appendix B (Tables B.1-B.4) and EoM's ``write_outp
 from __future__ import annotations
 
 import html
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ._core import state_matrix
+from ._core import model_parameters, state_matrix
 from .deflation import nonzero_roots
 
 __all__ = [
@@ -318,7 +319,7 @@ class ModalTable:
         lines += [r"\bottomrule", r"\end{tabular}", r"\end{table}"]
         return "\n".join(lines)
 
-    def to_pandas(self):
+    def to_pandas(self) -> Any:
         """Return a ``pandas.DataFrame`` (index ``num`` from 1).
 
         Raises
@@ -345,9 +346,9 @@ class ModalTable:
         return pd.DataFrame(data, index=pd.RangeIndex(1, len(self) + 1, name="num"))
 
 
-def _eigvals_unbatched(sys: Any, what: str, **params: Any) -> np.ndarray:
+def _eigvals_unbatched(sys: Any, what: str, params: Mapping[str, Any]) -> np.ndarray:
     # only A is needed: an output matrix that is not finite here does not matter
-    A = state_matrix(sys, **params)
+    A = state_matrix(sys, params=params)
     if A.ndim > 2:
         raise ValueError(
             f"{what} needs scalar parameter values; got parameter arrays giving batch "
@@ -357,7 +358,8 @@ def _eigvals_unbatched(sys: Any, what: str, **params: Any) -> np.ndarray:
 
 
 def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, deflate: bool = False,
-                **params: Any) -> ModalTable:
+                params: Mapping[str, Any] | None = None, **kwargs: Any
+                ) -> ModalTable:
     """Eigenvalue table (thesis Tables B.1-B.4 conventions) of a linear system.
 
     Parameters
@@ -371,8 +373,11 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, deflate: bo
         Leave out the structural zero roots (rigid-body positions, headings, which
         rounding shows as roots of order ``sqrt(eps ||A||)``): the rows of
         :func:`~symeom.analysis.deflation.nonzero_roots` only.
-    **params
+    params : mapping, optional
         Scalar parameter values of a compiled model (e.g. ``u=50``).
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
@@ -390,12 +395,13 @@ def modal_table(sys_or_compiled: Any, *, imag_tol: float = IMAG_TOL, deflate: bo
     >>> round(float(tab.zeta[0]), 12), round(float(tab.tau_s[0]), 12)
     (0.1, 5.0)
     """
+    params = model_parameters(modal_table, sys_or_compiled, params, kwargs, locals())
     if deflate:
-        A = state_matrix(sys_or_compiled, **params)
+        A = state_matrix(sys_or_compiled, params=params)
         if A.ndim > 2:
-            _eigvals_unbatched(sys_or_compiled, "modal_table", **params)  # the error
+            _eigvals_unbatched(sys_or_compiled, "modal_table", params)  # the error
         s = nonzero_roots(A)
     else:
-        s = _eigvals_unbatched(sys_or_compiled, "modal_table", **params)
+        s = _eigvals_unbatched(sys_or_compiled, "modal_table", params)
     s = s[modal_order(s, imag_tol)]
     return ModalTable(s, dict(params), imag_tol)

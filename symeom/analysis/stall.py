@@ -16,6 +16,7 @@ the wing point, along the wing's z axis (the lift direction for small angles).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -24,6 +25,7 @@ import sympy as sp
 from ..errors import ModelError
 from ..items.wing import Wing
 from ..parameters import signal_name
+from ._core import model_parameters
 
 __all__ = ["StallFeedback", "stall_feedback", "time_beyond_stall"]
 
@@ -42,7 +44,8 @@ class StallFeedback:
         Per wing: reference angle [rad], ``q S`` [N], linear slope [1/rad].
     """
 
-    def __init__(self, wings, model_outputs, alpha0, qS, cl_alpha, curves):
+    def __init__(self, wings: list[Any], model_outputs: list[str], alpha0: Any, qS: Any,
+                 cl_alpha: Any, curves: list[Any]) -> None:
         self.wings = [w.name for w in wings]
         self.inputs = [f"{signal_name(w.name)}_stall_lift" for w in wings]
         self.alpha_outputs = [f"{signal_name(w.name)}_alpha" for w in wings]
@@ -79,8 +82,8 @@ class StallFeedback:
                 cl = c.cn_max * math.sin(a) * math.cos(a)
                 width = self._width[i]
                 if width > 0:
-                    r = min(1.0, (abs(a) - stall) / width)
-                    blend = r * r * (3 - 2 * r)
+                    ratio = min(1.0, float(abs(a) - stall) / width)
+                    blend = ratio * ratio * (3 - 2 * ratio)
                     cl = (1 - blend) * cla * (a - c.alpha_zero_lift) + blend * cl
             elif law == "saturate":
                 cl = cla * (math.copysign(stall, a) - c.alpha_zero_lift)
@@ -105,7 +108,7 @@ class StallFeedback:
         return out
 
 
-def _value(expr, values: dict) -> float:
+def _value(expr: Any, values: dict) -> float:
     v = sp.sympify(expr).xreplace(values)
     if v.free_symbols:
         names = ", ".join(sorted(s.name for s in v.free_symbols))
@@ -114,7 +117,7 @@ def _value(expr, values: dict) -> float:
 
 
 def stall_feedback(model: Any, *, system: Any = None, lift_curve: Any = None,
-                   **params: Any) -> StallFeedback:
+                   params: Mapping[str, Any] | None = None, **kwargs: Any) -> StallFeedback:
     """The stall feedback of the wings with a lift curve in a compiled model.
 
     Parameters
@@ -126,15 +129,19 @@ def stall_feedback(model: Any, *, system: Any = None, lift_curve: Any = None,
     lift_curve : LiftCurve, optional
         Use this curve for every wing instead of the wings' own (another post-stall
         law on the same model: the curve does not enter the linear equations).
-    **params
+    params : mapping, optional
         Parameter values (those of the model's symbols that the wings use, the
         speed say); the others take their defaults.
+    **kwargs
+        The same as keywords (as before ``params``); a model parameter named
+        like an option of this function must go in ``params``.
 
     Returns
     -------
     StallFeedback
         Pass it as ``simulate(model, t, U, feedback=...)``.
     """
+    params = model_parameters(stall_feedback, model, params, kwargs, locals())
     if system is None:
         eqs = getattr(model, "equations", None)
         system = getattr(eqs, "system", None)
@@ -153,7 +160,9 @@ def stall_feedback(model: Any, *, system: Any = None, lift_curve: Any = None,
     a0, qS, cla = [], [], []
     for w in wings:
         U = w.speed(bodies[w.body])
-        a0.append((lift_curve or w.lift_curve).alpha0)
+        curve = lift_curve or w.lift_curve
+        assert curve is not None  # the wings were chosen by their lift curves
+        a0.append(curve.alpha0)
         qS.append(_value(w.rho * U**2 / 2 * w.area, values))
         cla.append(-_value(w.derivatives["CZw"], values))
     curves = [lift_curve or w.lift_curve for w in wings]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import itertools
 import math
 import os
@@ -16,6 +17,7 @@ import numpy as np
 
 from .. import catalog
 from ..errors import InertiaError, ModelError, ParameterError
+from ..symbolic.equations import Equations
 from .formatting import (
     equations_latex,
     equations_markdown,
@@ -151,7 +153,7 @@ class ModelCall:
             out["preset"] = self.preset
         return out
 
-    def equations(self, symbolic: Any, cache: bool):
+    def equations(self, symbolic: Any, cache: bool) -> Equations:
         try:
             return catalog.load_equations(self.spec, convention=self.args.convention,
                                           cache=cache, **self.kwargs(symbolic))
@@ -175,7 +177,7 @@ class ModelCall:
 
 
 # ----------------------------------------------------------------------------- commands
-def cmd_models(args) -> int:
+def cmd_models(args: argparse.Namespace) -> int:
     """``symeom models [MODEL]``."""
     names = catalog.model_names() if args.model is None else [args.model]
     if args.model is None:
@@ -206,7 +208,7 @@ def cmd_models(args) -> int:
     return 0
 
 
-def cmd_derive(args) -> int:
+def cmd_derive(args: argparse.Namespace) -> int:
     """``symeom derive``: the closed-form equations."""
     call = ModelCall(args)
     eqs = call.equations(call.symbols(), cache=not args.no_cache)
@@ -253,7 +255,7 @@ def _check_swept_masses(call: ModelCall) -> None:
                                                   f"{values_text(point, call.units)}")
 
 
-def cmd_eig(args) -> int:
+def cmd_eig(args: argparse.Namespace) -> int:
     """``symeom eig``: modal tables over parameter values, each labelled with them."""
     from ..analysis import modal_table
 
@@ -276,7 +278,7 @@ def cmd_eig(args) -> int:
     for values in itertools.product(*(call.swept[n] for n in swept)):
         point = dict(zip(swept, (float(v) for v in values), strict=True))
         at = {**{k: v for k, v in defaults.items() if k not in point}, **point}
-        table = modal_table(num, **point)
+        table = modal_table(num, params=point)
         where = f"at {values_text(at, call.units)}" if at else "all parameters as numbers"
         if args.format == "markdown":
             print(f"\n**{label}, {where}**\n")
@@ -292,7 +294,7 @@ def cmd_eig(args) -> int:
     return 0
 
 
-def _codegen_target(args, name: str) -> Path:
+def _codegen_target(args: argparse.Namespace, name: str) -> Path:
     """The module file: the one named by ``-o`` (replaced), or a new ``./<name>.py``.
 
     Checked (by creating and removing a temporary file beside it; missing folders are
@@ -318,7 +320,7 @@ def _codegen_target(args, name: str) -> Path:
     return out
 
 
-def cmd_codegen(args) -> int:
+def cmd_codegen(args: argparse.Namespace) -> int:
     """``symeom codegen``: one standalone module (or ``--all`` of ``codegen/``)."""
     from ..numeric import write_module
 
@@ -348,7 +350,7 @@ def cmd_codegen(args) -> int:
     return 0
 
 
-def cmd_study(args) -> int:
+def cmd_study(args: argparse.Namespace) -> int:
     """``symeom study half-car-wings|active-wings --out DIR``."""
     from ..studies import active_wings, half_car_wings
 
@@ -364,7 +366,7 @@ def cmd_study(args) -> int:
     return 0
 
 
-def cmd_report(args) -> int:
+def cmd_report(args: argparse.Namespace) -> int:
     """``symeom report MODEL --out DIR``: the report of any model."""
     res = run_report(args)
     for c in res.crossings:
@@ -375,7 +377,7 @@ def cmd_report(args) -> int:
     return 0
 
 
-def run_report(args):
+def run_report(args: argparse.Namespace) -> Any:
     """What ``symeom report`` computes and writes; the :class:`ModelReport`."""
     import inspect
 
@@ -388,6 +390,8 @@ def run_report(args):
                        f"{', '.join(call.swept)}")
     check_output_folder(args.out, "symeom-report.json", legacy=False, what="symeom report")
     module = catalog.model_module(call.spec)
+    name: str | None
+    values: np.ndarray | None
     if call.swept:
         name, values = next(iter(call.swept.items()))
     else:
