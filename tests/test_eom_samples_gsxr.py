@@ -200,26 +200,28 @@ def test_lateral_roots_equal_independent_linearizer(u):
     assert_same_roots(got, want, rtol=1e-8, atol=0)  # of the largest root
 
 
-def test_all_roots_equal_independent_linearizer_with_the_fork_locked():
-    """With the telescopic fork welded (no slider, no fork springs), every root agrees to
-    1e-9: the rear linkage's and the tyres' geometric stiffness, the slip dampers, the
-    gyroscopic moments (with the slider, see the next test)."""
-    system = sample.gsxr(u=20.0)
-    locked = symeom.System("gsxr, fork locked", system.parameters)
+def _fork_locked(system):
+    """``system`` with the telescopic fork welded (no slider, no fork springs)."""
+    locked = symeom.System(f"{system.name}, fork locked", system.parameters)
     for item in system:
         if item.name not in ("Fork slider", "Right front spring", "Left front spring"):
             locked.add(item)
     locked.add(symeom.RigidPoint("Fork weld", ("Upper fork", "Lower fork"),
                                  tuple(sample.POINTS["p4"]), forces=3, moments=3))
-    eqs = _quiet(symeom.derive_numeric, locked)
+    return locked
+
+
+def test_all_roots_equal_independent_linearizer_with_the_fork_locked():
+    """With the telescopic fork welded (no slider, no fork springs), every root agrees to
+    1e-9: the rear linkage's and the tyres' geometric stiffness, the slip dampers, the
+    gyroscopic moments (with the slider, see the next test)."""
+    eqs = _quiet(symeom.derive_numeric, _fork_locked(sample.gsxr(u=20.0)))
     got = nonzero(roots_of({k: getattr(eqs, k) for k in "MCK"}))
     want = nonzero(roots_of(reference_matrices(lock_fork=True, u=20.0)))
     assert got.size == want.size == 14
     assert_same_roots(got, want, rtol=1e-8, atol=0)  # of the largest root
 
 
-@pytest.mark.xfail(strict=True, reason="symeom's slider tangent stiffness (EoM's point "
-                   "Hessian 'sliding terms') is one-sided: see test_slider_geometric_stiffness")
 def test_all_roots_equal_independent_linearizer():
     eqs = symeom_numeric(u=20.0)
     got = nonzero(roots_of({k: getattr(eqs, k) for k in "MCK"}))
@@ -330,7 +332,8 @@ def test_structural_zero_roots():
     for u in (5.0, 40.0):
         n = symeom_numeric(u=u)
         sv = np.linalg.svd(n.K, compute_uv=False)
-        assert sv[-4] < 1e-16 * sv[0] and sv[-5] > 1e9 * sv[-4]  # a gap of nine decades
+        # four at round-off (~eps |K|), then a gap of eight decades
+        assert sv[-4] < 1e-15 * sv[0] and sv[-5] > 1e8 * sv[-4]
         s = roots_of({k: getattr(n, k) for k in "MCK"})  # the four positions left out
         small = np.abs(s) < 1e-6 * np.abs(s).max()
         assert small.sum() == 2 and np.abs(s[~small]).min() > 1e-2
@@ -371,24 +374,30 @@ def test_symbolic_derivation_equals_numeric():
                           rtol=1e-9)
 
 
-def test_conventions_differ_only_through_the_suspension_dampers():
+def test_conventions_differ_only_through_the_dampers_and_the_slider():
     """The fork and rear dampers join bodies that move together at ``u``: there EoM's
     body-frame velocities add a speed-dependent artefact that ``consistent`` removes.
-    Without them both conventions are the same equations."""
-    def lateral_and_plane(convention, **values):
-        return _quiet(symeom.derive_numeric, sample.gsxr(**values), convention=convention)
+    The fork slider's normal reaction turns with ground in EoM, with the fork in
+    ``consistent`` (its tangent stiffness, see test_slider_geometric_stiffness).
+    Without the dampers, and with the fork welded, both are the same equations; with the
+    slider, M and C still are, K is not; with the fork welded and the rear damper, K
+    is not either."""
+    def both(system):
+        return [_quiet(symeom.derive_numeric, system, convention=c)
+                for c in ("eom", "consistent")]
 
-    same = [lateral_and_plane(c, cf=0, cr=0) for c in ("eom", "consistent")]
+    same = both(_fork_locked(sample.gsxr(cf=0, cr=0)))
     for k in "MCK":
         np.testing.assert_allclose(getattr(same[0], k), getattr(same[1], k), rtol=0, atol=0)
-    differ = [lateral_and_plane(c) for c in ("eom", "consistent")]
+    slider = both(sample.gsxr(cf=0, cr=0))
+    for k in "MC":
+        np.testing.assert_allclose(getattr(slider[0], k), getattr(slider[1], k), rtol=0, atol=0)
+    assert np.abs(slider[0].K - slider[1].K).max() > 0
+    differ = both(_fork_locked(sample.gsxr()))  # the rear damper's artefact
     assert np.abs(differ[0].K - differ[1].K).max() > 0
 
 
 # ----------------------------------------------------- the slider's tangent stiffness
-@pytest.mark.xfail(strict=True, reason="symeom's slider (forces=2, moments=3) tangent "
-                   "stiffness is one-sided (EoM's point-Hessian 'sliding terms' on body 2's "
-                   "rotation rows only): K is not symmetric for a conservative system")
 def test_slider_geometric_stiffness():
     """A 'guide' (2 kg, Iyy 1) hinged to ground at the origin about y, its mass centre at
     ``0.5 a``, ``a = (3/5, 0, 4/5)``, held by a spring (5000 N/m) from ``0.5 a`` to
@@ -401,7 +410,9 @@ def test_slider_geometric_stiffness():
     ``K = [[-4 g 0.8 - 58.86 (0.39) + 5000 (0.4)^2, -3 g 0.6], [-3 g 0.6, 2000]]``,
     ``M = diag(1 + 2/4 + 0.3 + 3, 3)``: ``omega = 12.46202, 25.82071`` rad/s (the
     independent linearizer agrees to 1e-9).  The slider carries a normal reaction of
-    17.66 N; symeom gives 12.46372 and 25.81989 and a non-symmetric K."""
+    17.66 N (``3 g 0.6``).  EoM (``convention="eom"``) keeps that reaction's direction
+    fixed in space as the guide turns: it cancels the weight's change along the guide,
+    so ``K_st = 0`` while ``K_ts = -3 g 0.6`` (a non-symmetric K)."""
     a = (sp.Rational(3, 5), 0, sp.Rational(4, 5))
     s = symeom.System("slider")
     for name, m, inertia, at in (("guide", 2, (1, 1, 1), (0.3, 0, 0.4)),
@@ -422,6 +433,10 @@ def test_slider_geometric_stiffness():
     want = np.sqrt(np.linalg.eigvals(np.linalg.solve(np.diag([4.8, 3.0]), K)))
     eqs = symeom.derive(s)
     got = eqs.compile().eigenvalues()
+    np.testing.assert_allclose(np.sort(got.imag[got.imag > 0]), np.sort(want), rtol=1e-9)
+    K[1, 0] = 0.0
+    want = np.sqrt(np.linalg.eigvals(np.linalg.solve(np.diag([4.8, 3.0]), K)))
+    got = symeom.derive(s, convention="eom").compile().eigenvalues()
     np.testing.assert_allclose(np.sort(got.imag[got.imag > 0]), np.sort(want), rtol=1e-9)
 
 

@@ -6,6 +6,7 @@ The records of :mod:`symeom.items.api` carry these as ``hessian(lam)`` callables
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 
 import sympy as sp
@@ -13,7 +14,15 @@ import sympy as sp
 from ._geometry import skew
 from .api import GROUND, Block, Rows
 
-__all__ = ["line_hessian", "point_hessian"]
+__all__ = ["hessian_blocks", "line_hessian", "point_hessian"]
+
+
+def hessian_blocks(hessian: Callable, lam: object, convention: str) -> list:
+    """``hessian(lam)`` in ``convention`` (a point item's Hessian depends on it, see
+    :func:`point_hessian`; any other Hessian is called as it is)."""
+    if "convention" in inspect.signature(hessian).parameters:
+        return hessian(lam, convention=convention)
+    return hessian(lam)
 
 
 def line_hessian(rows: Rows, unit: sp.Matrix, radii: tuple, length: sp.Expr) -> Callable:
@@ -48,25 +57,28 @@ def line_hessian(rows: Rows, unit: sp.Matrix, radii: tuple, length: sp.Expr) -> 
 
 
 def point_hessian(rows: Rows, forces: int, moments: int, bf: sp.Matrix, bm: sp.Matrix,
-                  unit: sp.Matrix | None, radii: tuple, rolling_axis: sp.Matrix | None
-                  ) -> Callable:
+                  unit: sp.Matrix | None, radii: tuple, rolling_axis: sp.Matrix | None,
+                  constraint: bool = False) -> Callable:
     """Tangent stiffness of a point item's reaction (EoM's point_hessian).
 
     With ``f = b_f^T lam_f``, ``m = b_m^T lam_m``, ``F = skew(f)``, ``F_i = skew(r_i) F``:
     the rotation of the force and moment with the bodies, the sliding terms on
     body 2, and the rolling (``rolling_axis``), hinge (2 moments) and CV-joint
-    (1 moment) terms.  The reference body "3" is body 2 for a sliding contact
-    (fewer than 2 moments, 1 or 2 forces, no rolling axis), otherwise ground.
+    (1 moment) terms.  The force turns with a reference body "3"
+    (:func:`reference_body`); the returned ``blocks(lam, convention)`` gives the
+    blocks in either convention.
     """
     if rows.relative is None:
         raise ValueError("a point or line item's rows carry their two bodies")
     b1, b2 = rows.relative[0], rows.relative[1]
     rolling = rolling_axis is not None and any(c != 0 for c in rolling_axis)
-    b3 = b2 if (moments < 2 and forces in (1, 2) and not rolling) else GROUND
+    b3_eom = reference_body(b1, b2, forces, moments, rolling, constraint, "eom")
+    b3_exact = reference_body(b1, b2, forces, moments, rolling, constraint, "consistent")
 
-    def blocks(lam: sp.Matrix) -> list[Block]:
+    def blocks(lam: sp.Matrix, convention: str = "consistent") -> list[Block]:
         if all(e == 0 for e in lam):
             return []
+        b3 = b3_eom if convention == "eom" else b3_exact
         frc = bf.T * lam[:forces, :]
         mmt = bm.T * lam[forces:, :]
         ff = skew(frc)
@@ -111,3 +123,23 @@ def point_hessian(rows: Rows, forces: int, moments: int, bf: sp.Matrix, bm: sp.M
         return out
 
     return blocks
+
+
+def reference_body(b1: str, b2: str, forces: int, moments: int, rolling: bool,
+                   constraint: bool, convention: str) -> str:
+    """The body a point item's force direction turns with (EoM's body "3").
+
+    EoM: body 2 for 1 or 2 forces, fewer than 2 moments and no rolling axis (the
+    frames can misalign), otherwise ground.  For 1 or 2 *constrained* forces with
+    2 or 3 moments (a slider, a cylindrical or planar joint) the held directions
+    are fixed in the bodies, not in space: ground turns EoM's normal reaction the
+    wrong way (a one-sided coupling, a non-symmetric ``K`` for a conservative
+    system), so ``convention="consistent"`` takes body 2 (the same as body 1, the
+    two turning together about the held axes), which is the exact linearization.
+    ``convention="eom"`` keeps EoM's choice.
+    """
+    if forces not in (1, 2) or rolling:
+        return GROUND
+    if moments < 2 or (constraint and convention != "eom"):
+        return b2
+    return GROUND

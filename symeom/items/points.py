@@ -72,7 +72,7 @@ def _point_rows(item: _PointItem, ctx: Context
 def _hessian(item: _PointItem, rows: Rows, bf: sp.Matrix, bm: sp.Matrix,
              unit: sp.Matrix | None, radii: tuple) -> Callable:
     return point_hessian(rows, item.forces, item.moments, bf, bm, unit, radii,
-                         item.rolling_axis)
+                         item.rolling_axis, constraint=isinstance(item, RigidPoint))
 
 
 @dataclass(frozen=True)

@@ -137,7 +137,7 @@ def derive(
     for i, j, blk in asm.load_stiffness:
         K_acc.add_congruence(part.maps[i], blk, part.maps[j])
     # static preload and the tangent stiffness it gives
-    statics = Statics(asm, part, reduced, dropped)
+    statics = Statics(asm, part, reduced, dropped, convention)
     statics.check_equilibrium()
     _tangent_stiffness(asm, statics, K_acc)
 

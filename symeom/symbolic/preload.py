@@ -38,6 +38,7 @@ import numpy as np
 import sympy as sp
 
 from ..errors import StaticEquilibriumError
+from ..items._hessians import hessian_blocks
 from .assembly import Assembly, Placed, assemble
 from .blocks import Accumulator, ReducedRows, canonical, padded_maps
 from .generic import GenericMatrix, generic_point, generic_zero
@@ -59,10 +60,15 @@ class Statics:
         ``id(Placed) -> ReducedRows`` of every elastic item (rows in ``q``).
     dropped : list of (Placed, row)
         Constraint rows declared redundant (shared by least norm).
+    convention : {"consistent", "eom"}
+        Which tangent stiffness a point item gives (see
+        :func:`~symeom.items._hessians.reference_body`).
     """
 
-    def __init__(self, asm: Assembly, part: Partition, reduced: dict, dropped: list):
+    def __init__(self, asm: Assembly, part: Partition, reduced: dict, dropped: list,
+                 convention: str = "consistent"):
         self.asm = asm
+        self.convention = convention
         self.part = part
         self.reduced = reduced
         self.dropped = {(id(p), r) for p, r in dropped}
@@ -80,7 +86,8 @@ class Statics:
         """The item's tangent-stiffness blocks for reaction ``lam``, reduced to ``q``."""
         acc = Accumulator((self.part.nq, self.part.nq))
         summed: dict[tuple[int, int], sp.Matrix] = {}
-        for i, j, blk in self.asm.square_blocks(placed.record.hessian(lam)):
+        for i, j, blk in self.asm.square_blocks(
+                hessian_blocks(placed.record.hessian, lam, self.convention)):
             if self.part.maps[i].cols and self.part.maps[j].cols:
                 summed[(i, j)] = summed[(i, j)] + blk if (i, j) in summed else blk
         if not summed:
@@ -108,7 +115,8 @@ class Statics:
             unit[r] = 1
             total = np.zeros((self.part.nq, self.part.nq))
             size = 0.0
-            for i, j, blk in self.asm.square_blocks(placed.record.hessian(unit)):
+            for i, j, blk in self.asm.square_blocks(
+                    hessian_blocks(placed.record.hessian, unit, self.convention)):
                 (ci, ti), (cj, tj) = maps[i], maps[j]
                 if not ci or not cj:
                     continue

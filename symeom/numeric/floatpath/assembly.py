@@ -86,6 +86,8 @@ class FloatAssembly:
         Static loads at the centres of mass.
     load_stiffness : ndarray (n, n)
     constraints, nonholonomic, elastic, inputs, outputs : list of FloatItem
+    convention : str
+        The derivation's convention (the point items' tangent stiffness depends on it).
     """
 
     asm: Assembly
@@ -101,6 +103,7 @@ class FloatAssembly:
     outputs: list[FloatItem] = field(default_factory=list)
 
     velocities: list = field(default_factory=list)
+    convention: str = "consistent"
 
     @property
     def n(self) -> int:
@@ -180,7 +183,8 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
     ctx = Context(bodies)
     geo = geometry(bodies, as_float, ctx)
     mass, damping, stiffness = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
-    fa = FloatAssembly(asm, mass, damping, stiffness, np.zeros(n), np.zeros((n, n)))
+    fa = FloatAssembly(asm, mass, damping, stiffness, np.zeros(n), np.zeros((n, n)),
+                       convention=convention)
     fa.velocities = [_vec3(b.velocity) for b in bodies]
     kin: list = [None] * nb
     placed: list = []  # (kind, placed, blocks by index, relative)

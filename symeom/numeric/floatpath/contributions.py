@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from ...items import GROUND
+from ...items._hessians import reference_body
 from ...items.points import rolling_without_axis
 
 __all__ = ["Fallback", "FloatRecord", "twin_records"]
@@ -72,11 +73,12 @@ class FloatHessian:
 
     float_blocks = True
 
-    def __init__(self, blocks: Callable[[np.ndarray], list[tuple[str, str, np.ndarray]]]):
+    def __init__(self, blocks: Callable[[np.ndarray, str], list[tuple[str, str, np.ndarray]]]):
         self.blocks = blocks
 
-    def __call__(self, lam: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
-        return self.blocks(lam)
+    def __call__(self, lam: np.ndarray, convention: str = "consistent"
+                 ) -> list[tuple[str, str, np.ndarray]]:
+        return self.blocks(lam, convention)
 
 
 def _skew(v: Any) -> np.ndarray:
@@ -173,13 +175,16 @@ def _point_rows(geo: _Geometry, bodies: tuple[str, str], points: tuple[np.ndarra
 
 
 def _point_hessian(b1: str, b2: str, forces: int, moments: int, bf: np.ndarray, bm: np.ndarray,
-                   unit: Any, radii: tuple, rolling_axis: Any = None) -> FloatHessian:
-    rolling = rolling_axis is not None and np.any(rolling_axis)
-    b3 = b2 if (moments < 2 and forces in (1, 2) and not rolling) else GROUND
+                   unit: Any, radii: tuple, rolling_axis: Any = None,
+                   constraint: bool = False) -> FloatHessian:
+    rolling = bool(rolling_axis is not None and np.any(rolling_axis))
+    b3_by = {c: reference_body(b1, b2, forces, moments, rolling, constraint, c)
+             for c in ("eom", "consistent")}
 
-    def blocks(lam: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
+    def blocks(lam: np.ndarray, convention: str) -> list[tuple[str, str, np.ndarray]]:
         if not np.any(lam):
             return []
+        b3 = b3_by["eom" if convention == "eom" else "consistent"]
         ff = _skew(bf.T @ lam[:forces] if forces else np.zeros(3))
         mmt = bm.T @ lam[forces:] if moments else np.zeros(3)
         ff1, ff2 = _skew(radii[0]) @ ff, _skew(radii[1]) @ ff
@@ -219,7 +224,7 @@ def _line_hessian(b1: str, b2: str, unit: np.ndarray, radii: tuple, length: floa
     t1 = np.hstack([-su, su @ _skew(radii[0])])
     t2 = np.hstack([su, -su @ _skew(radii[1])])
 
-    def blocks(lam: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
+    def blocks(lam: np.ndarray, convention: str) -> list[tuple[str, str, np.ndarray]]:
         P = float(lam[0])
         if P == 0:
             return []
@@ -264,7 +269,8 @@ def _point_item(item: Any, geo: _Geometry) -> list[FloatRecord]:
     rel = (b1, b2, bf)
     if kind == "NhPoint":
         return [FloatRecord("nonholonomic", item, blocks, rel)]
-    hess = _point_hessian(b1, b2, forces, moments, bf, bm, unit, radii, rolling_axis)
+    hess = _point_hessian(b1, b2, forces, moments, bf, bm, unit, radii, rolling_axis,
+                          constraint=kind == "RigidPoint")
     if kind == "RigidPoint":
         return [FloatRecord("constraint", item, blocks, rel, hess)]
     f = geo.f

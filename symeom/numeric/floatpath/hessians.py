@@ -18,6 +18,8 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
+from ...items._hessians import hessian_blocks
+
 __all__ = ["float_hessian"]
 
 
@@ -32,28 +34,30 @@ def _captured(fn: Any) -> dict[str, Any]:
                                                            strict=True)}
 
 
-def float_hessian(fn: Any, lam: np.ndarray, as_float: Callable[[Any], np.ndarray]
-                  ) -> list[tuple[str, str, np.ndarray]]:
-    """``fn(lam)`` as ``(row body, column body, 6x6 float block)`` triples."""
+def float_hessian(fn: Any, lam: np.ndarray, as_float: Callable[[Any], np.ndarray],
+                  convention: str = "consistent") -> list[tuple[str, str, np.ndarray]]:
+    """``fn(lam)`` in ``convention`` as ``(row body, column body, 6x6 float block)``
+    triples."""
     if getattr(fn, "float_blocks", False):  # already in floats (.contributions)
-        return fn(lam)
+        return fn(lam, convention)
     kind = fn.__qualname__.split(".")[0]
     env = _captured(fn)
     try:
         if kind == "point_hessian":
-            return _point(env, lam, as_float)
+            return _point(env, lam, as_float, convention)
         if kind == "line_hessian":
             return _line(env, lam, as_float)
     except KeyError:  # the item's Hessian closes over other names: evaluate it as it is
         pass
-    blocks = fn(sp.Matrix([sp.Float(float(x)) for x in lam]))
+    blocks = hessian_blocks(fn, sp.Matrix([sp.Float(float(x)) for x in lam]), convention)
     return [(a, b, as_float(blk)) for a, b, blk in blocks]
 
 
-def _point(env: dict[str, Any], lam: np.ndarray, as_float: Callable[[Any], np.ndarray]
-           ) -> list[tuple[str, str, np.ndarray]]:
+def _point(env: dict[str, Any], lam: np.ndarray, as_float: Callable[[Any], np.ndarray],
+           convention: str) -> list[tuple[str, str, np.ndarray]]:
     forces, moments = env["forces"], env["moments"]
-    b1, b2, b3 = env["b1"], env["b2"], env["b3"]
+    b1, b2 = env["b1"], env["b2"]
+    b3 = env["b3_eom"] if convention == "eom" else env["b3_exact"]
     if not np.any(lam):
         return []
     bf, bm = as_float(env["bf"]), as_float(env["bm"])

@@ -48,7 +48,8 @@ class FloatStatics:
         nq = self.part.nq
         if not np.any(lam):
             return np.zeros((nq, nq)), 0.0
-        blocks = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float)
+        blocks = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float,
+                               self.fa.convention)
         index = self._moving_index
         slot: dict[int, int] = {}
         placed = []
