@@ -29,8 +29,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 1, 1), C (..., 1, 1), K (..., 1, 1), F (..., 1, 1)
-        G (..., 1, 1), R (..., 1, 1), S (..., 1, 1), Cq (..., 1, 1)
-        Cv (..., 1, 1), Ca (..., 1, 1), D (..., 1, 1)
+        G (..., 1, 1), R (..., 1, 1), S (..., 1, 1), Fq (..., 1, 1)
+        Cq (..., 1, 1), Cv (..., 1, 1), Ca (..., 1, 1), D (..., 1, 1)
     state_space():
         A (..., 2, 2), B (..., 2, 1), C (..., 1, 2), D (..., 1, 1)
     eigenvalues(): (..., 2)
@@ -74,11 +74,11 @@ PARAMETERS = (
 STATES = ('block_z', 'block_z_dot')
 INPUTS = ('f',)
 OUTPUTS = ('z',)
-SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 1)), ('F', (1, 1)), ('G', (1, 1)), ('R', (1, 1)), ('S', (1, 1)), ('Cq', (1, 1)), ('Cv', (1, 1)), ('Ca', (1, 1)), ('D', (1, 1)))
+SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 1)), ('F', (1, 1)), ('G', (1, 1)), ('R', (1, 1)), ('S', (1, 1)), ('Fq', (1, 1)), ('Cq', (1, 1)), ('Cv', (1, 1)), ('Ca', (1, 1)), ('D', (1, 1)))
 SPEED = 'V'
-_DEPENDS = (('M', ('m',)), ('C', ('V', 'span', 'chord', 'alpha0', 'rho')), ('K', ('k',)), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'R', 'Cv', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('m',)), ('C', ('V', 'span', 'chord', 'alpha0', 'rho')), ('K', ('k',)), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'R', 'Fq', 'Cv', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
 _CONDITIONS = (
     ('block', 'mass', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('m',)),
@@ -141,7 +141,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -155,6 +155,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -243,20 +244,25 @@ def _balanced(A: np.ndarray) -> np.ndarray:
     return B
 
 
-def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
-    """Eigenvalues of one real square matrix, its ignorable states removed as exact zeros.
+def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
+               ) -> tuple[np.ndarray, int]:
+    """``(B, z)``: the number ``z`` of structural zero roots of one real square matrix and
+    a matrix ``B`` (size ``n - z``) whose eigenvalues are the other roots.
 
-    A state whose column (nothing depends on it: a lateral position) or whose row (it
-    depends on nothing and is fixed) vanishes carries a zero root exactly, and removing
-    its row and column leaves the other roots unchanged (block triangular).  Removing
-    one can free the next (the heading, once the lateral position is gone).  "Vanishes"
-    means entries at rounding level, at most ``rtol`` of the largest entry: a structural
-    zero, never a small physical root (a soft mode has a column of order one).  A null
-    space at the same rounding level that is not along the states (an ignorable
-    combination of coordinates) is then deflated by restricting the matrix to its
-    orthogonal complement (Kublanovskaya); the threshold ``rtol`` (16 ulps, not scaled
-    with the size) stays far below the smallest singular value of a stiff model's soft
-    mode (a long beam's first bending mode: 1e-13 of the largest)."""
+    This is symeom's one rank decision on structural zero roots (the eigenvalues of
+    compiled models, :mod:`symeom.analysis.deflation`, the stability and crossing
+    searches and the report all use it).  A state whose column (nothing depends on it:
+    a lateral position) or whose row (it depends on nothing and is fixed) vanishes
+    carries a zero root exactly, and removing its row and column leaves the other roots
+    unchanged (block triangular).  Removing one can free the next (the heading, once the
+    lateral position is gone).  "Vanishes" means entries at rounding level, at most
+    ``rtol`` of the largest entry: a structural zero, never a small physical root (a
+    soft mode has a column of order one).  A null space at the same rounding level that
+    is not along the states (an ignorable combination of coordinates) is then deflated
+    by restricting the matrix to its orthogonal complement (Kublanovskaya); the
+    threshold ``rtol`` (16 ulps, not scaled with the size) stays far below the smallest
+    singular value of a stiff model's soft mode (a long beam's first bending mode: 1e-13
+    of the largest).  ``A`` is balanced first (exact powers of two)."""
     B = _balanced(A)
     zeros = 0
     while B.shape[0]:
@@ -277,6 +283,13 @@ def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.n
         W = vh[: n - k].T  # B restricted to the complement of its null space
         B = W.T @ B @ W
         zeros += k
+    return B, zeros
+
+
+def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
+    """Eigenvalues of one real square matrix, its structural zero roots exact zeros
+    (:func:`_deflation` decides which) after the others."""
+    B, zeros = _deflation(A, rtol)
     rest = np.linalg.eigvals(B) if B.shape[0] else np.zeros(0)
     return np.concatenate([rest.astype(complex), np.zeros(zeros, dtype=complex)])
 
@@ -644,7 +657,7 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
@@ -971,13 +984,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -1042,6 +1058,8 @@ class NumericModel(_NumericCore):
                 D = D + Cv @ MG
             else:
                 B[nq:] = MF
+            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
+                B[:nq] += mats.Fq
             C = np.empty((Cq.shape[0], nq + nv))
             C[:, :nq], C[:, nq:] = Cq, Cv
             # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
@@ -1219,12 +1237,13 @@ def _kernel(V, m, k, span, chord, alpha0, rho, g):
     _R = np.zeros((1, 1))
     _S = np.zeros((1, 1))
     _S[..., 0, 0] = 1
+    _Fq = np.zeros((1, 1))
     _Cq = np.zeros((1, 1))
     _Cq[..., 0, 0] = 1
     _Cv = np.zeros((1, 1))
     _Ca = np.zeros((1, 1))
     _D = np.zeros((1, 1))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(m, k, span, chord, alpha0, rho, g):
@@ -1245,7 +1264,7 @@ def _speed_kernel(m, k, span, chord, alpha0, rho, g):
     _S_p0[..., 0, 0] = 1
     _Cq_p0 = np.zeros((1, 1))
     _Cq_p0[..., 0, 0] = 1
-    return ((_M_p0,), (_C_p1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (_Cq_p0,), (), (), ())
+    return ((_M_p0,), (_C_p1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (), (_Cq_p0,), (), (), ())
 
 
 def _condition_kernel(V, m, k, span, chord, alpha0, rho, g):

@@ -90,8 +90,9 @@ def derive(
         ``coordinates=["bob_pitch"]`` or ``"joints"`` for the angle (any
         independent choice gives the same dynamics, and the choice never
         depends on which parameters are symbols).  Joint coordinates also keep
-        symbolic results short: a fully symbolic bicycle takes minutes in the
-        default coordinates and 1.6 s in ``"joints"`` (A of 8.3 k operations); a
+        symbolic results short: a fully symbolic bicycle takes about 15 s in the
+        default coordinates (a loaded 2-core machine) and 1.6 s in ``"joints"`` (A of
+        8.3 k operations); a
         nonholonomic model whose default constraint map divides by symbolic lever
         arms gets a :class:`~symeom.errors.ModelWarning` that says so.
     speeds : list, optional
@@ -160,17 +161,13 @@ def derive(
         check_mass(full.M, full.coordinates, body_of, massless)
         eqs = _nonholonomic(system, asm, part, full, speeds, convention) if asm.nonholonomic \
             else full
-    # outputs, read in all coordinates: q_all = P q and q_all' = R_all q_all + S_all v
-    if eqs.condensed:
-        out = _outputs(asm, part, sp.zeros(eqs.P.rows, eqs.P.rows), eqs.P, convention,
-                       lags.channels)
-        if eqs.H is not None:
-            out = out._replace(D=out.D + _static_feedthrough(asm, part, eqs.H, out.Cq,
-                                                             convention))
-        out = out._replace(Cq=product(out.Cq, eqs.P))
-    else:
-        out = _outputs(asm, part, eqs.R, eqs.S, convention, lags.channels)
+    # outputs, read in all coordinates q_all = P q (+ H u), q' = R q + S v (+ Fq u)
+    out = _outputs(asm, part, eqs.R, eqs.S, convention, lags.channels, eqs.Fq,
+                   eqs.P if eqs.condensed else None, eqs.H)
     units = [_unit_of(c) for c in eqs.coordinates]
+    if len(lags) and eqs.Fq is not None:
+        raise ModelError(None, "lag states together with an input on a first-order massless "
+                               "coordinate are not supported")
     if len(lags):  # the item-contributed first-order states, appended last
         eqs, out = append_lag_states(lags, eqs, out, nu, ny)
         units += lags.units
@@ -184,6 +181,7 @@ def derive(
         outputs=[signal_name(s.name) for s in asm.outputs],
         M=_clean(eqs.M), C=_clean(eqs.C), K=_clean(eqs.K), F=_clean(eqs.F), G=_clean(eqs.G),
         R=_clean(eqs.R), S=_clean(eqs.S),
+        Fq=_clean(eqs.Fq) if eqs.Fq is not None else sp.zeros(len(eqs.coordinates), nu),
         Cq=_clean(out.Cq), Cv=_clean(out.Cv), Ca=_clean(out.Ca), D=_clean(out.D),
         parameters=list(system.parameters),
         input_units=[a.record.units for a in asm.inputs],
@@ -303,7 +301,7 @@ def _add_elastic(part: Partition, pl: Placed[Elastic], vblocks: BodyBlocks,
 def _warn_if_long_map(system: System, asm: Assembly, part: Partition, limit: int = 100) -> None:
     """Warn when the default coordinates make the dependent coordinates follow through
     divisions by symbolic expressions in a map of more than ``limit`` operations (a
-    fully symbolic bicycle: 405, minutes to reduce; a truck-trailer's hitch: 5), and
+    fully symbolic bicycle: 405, seconds to reduce; a truck-trailer's hitch: 5), and
     name the joint coordinates if their map is shorter."""
     entries = [e for m in part.maps for e in m.mat if e != 0]
     if not any(sp.fraction(e)[1].free_symbols for e in entries):
@@ -319,7 +317,7 @@ def _warn_if_long_map(system: System, asm: Assembly, part: Partition, limit: int
     warnings.warn(
         f"{system.name}: in the default coordinates ({', '.join(part.names)}) the "
         f"constraint map divides by symbolic lever arms ({ops} operations), so the "
-        f"nonholonomic reduction is slow (seconds to minutes) and its result long; {hint}",
+        f"nonholonomic reduction is slow (seconds) and its result long; {hint}",
         ModelWarning, stacklevel=3)
 
 
@@ -359,29 +357,64 @@ class OutputMatrices(NamedTuple):
 
 
 def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convention: str,
-             extra: Sequence = ()) -> OutputMatrices:
-    """Output matrices of the sensors, then of the ``extra`` readings (lag channels)."""
-    nq, nv = part.nq, S.shape[1]
+             extra: Sequence = (), Fq: sp.Matrix | None = None, P: sp.Matrix | None = None,
+             H: sp.Matrix | None = None) -> OutputMatrices:
+    """Output matrices of the sensors, then of the ``extra`` readings (lag channels).
+
+    The items' rows read all coordinates ``q_all = P q + H u`` (``P``: massless
+    coordinates condensed, ``H``: their static deflection by an input) with
+    ``q' = R q + S v + Fq u``: a position reading gets ``H``, a rate reading ``Fq``,
+    in ``D``; a reading that would need the input's rate (the rate of a condensed
+    coordinate an input moves, the acceleration of a first-order one it drives) is
+    refused."""
+    nq, nv = R.shape[1], S.shape[1]
     readings = list(asm.outputs) + list(extra)
     ny, nu = len(readings), len(asm.inputs)
     Cq, Cv, Ca, D = sp.zeros(ny, nq), sp.zeros(ny, nv), sp.zeros(ny, nv), sp.zeros(ny, nu)
     act_names = [a.name for a in asm.inputs]
+
+    def rate_refused(s: Placed, what: str) -> ModelError:
+        return ModelError(s.name, f"reads the {what} of a massless coordinate that an input "
+                                  "moves directly (it would need the input's rate): read "
+                                  "a position there, or give the body mass")
+
     for i, s in enumerate(readings):
         it = s.record
-        cT = -it.gain * part.rows(s.blocks, s.nrows).dense(nq)
+        cT = -it.gain * part.rows(s.blocks, s.nrows).dense(part.nq)
+        cV = None
+        if it.order > 1 and it.frame == "body":
+            cV = -it.gain * part.rows(velocity_rows(asm, s, convention),
+                                      s.nrows).dense(part.nq)
+        if H is not None:  # position readings of q_all: their part H u
+            if it.order > 1 and not product(cT, H).is_zero_matrix:
+                raise rate_refused(s, "rate")
+            if it.order == 1:
+                D[i, :] += product(cT, H)
+            elif cV is not None and it.order == 2:
+                D[i, :] += product(cV, H)
+            elif cV is not None and not product(cV, H).is_zero_matrix:
+                raise rate_refused(s, "rate")
+        if P is not None:
+            cT = product(cT, P)
+            cV = product(cV, P) if cV is not None else None
         if it.order == 1:
             Cq[i, :] = cT
         else:
             cTR, cTS = product(cT, R), product(cT, S)
-            cV = None
-            if it.frame == "body":
-                cV = -it.gain * part.rows(velocity_rows(asm, s, convention), s.nrows).dense(nq)
             if it.order == 2:
                 Cq[i, :] = cTR
                 Cv[i, :] = cTS
                 if cV is not None:
                     Cq[i, :] += cV
+                if Fq is not None:
+                    D[i, :] += product(cT, Fq)
             else:
+                if Fq is not None:
+                    if not product(cT, Fq).is_zero_matrix:
+                        raise rate_refused(s, "acceleration")
+                    D[i, :] += product(cTR, Fq)
+                    if cV is not None:
+                        D[i, :] += product(cV, Fq)
                 Ca[i, :] = cTS
                 Cq[i, :] = product(cTR, R)
                 Cv[i, :] = product(cTR, S)
@@ -389,22 +422,8 @@ def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convent
                     Cq[i, :] += product(cV, R)
                     Cv[i, :] += product(cV, S)
         if it.actuator is not None:
-            D[i, act_names.index(it.actuator)] = it.actuator_gain
+            D[i, act_names.index(it.actuator)] += it.actuator_gain
     return OutputMatrices(Cq, Cv, Ca, D)
-
-
-def _static_feedthrough(asm: Assembly, part: Partition, H: sp.Matrix, Cq_all: sp.Matrix,
-                        convention: str) -> sp.Matrix:
-    """``D`` of the outputs from the static deflection ``q_all = P q + H u`` of a massless
-    coordinate an input acts on; refuses outputs that would read the input's rate."""
-    n = H.rows
-    rates = _outputs(asm, part, sp.zeros(n, n), H, convention)
-    for i, s in enumerate(asm.outputs):
-        if not (all(e == 0 for e in rates.Cv.row(i)) and all(e == 0 for e in rates.Ca.row(i))):
-            raise ModelError(s.name, "reads the rate of a massless coordinate that an input "
-                                     "moves directly (it would need the input's rate): read "
-                                     "a position there, or give the body mass")
-    return product(Cq_all, H)
 
 
 def _independent_nonholonomic(system: System, A_nh: sp.Matrix, B_nh: sp.Matrix,
