@@ -6,7 +6,6 @@ The records of :mod:`symeom.items.api` carry these as ``hessian(lam)`` callables
 
 from __future__ import annotations
 
-import inspect
 from collections.abc import Callable
 
 import sympy as sp
@@ -14,15 +13,7 @@ import sympy as sp
 from ._geometry import skew
 from .api import GROUND, Block, Rows
 
-__all__ = ["hessian_blocks", "line_hessian", "point_hessian"]
-
-
-def hessian_blocks(hessian: Callable, lam: object, convention: str) -> list:
-    """``hessian(lam)`` in ``convention`` (a point item's Hessian depends on it, see
-    :func:`point_hessian`; any other Hessian is called as it is)."""
-    if "convention" in inspect.signature(hessian).parameters:
-        return hessian(lam, convention=convention)
-    return hessian(lam)
+__all__ = ["line_hessian", "point_hessian", "reference_body"]
 
 
 def line_hessian(rows: Rows, unit: sp.Matrix, radii: tuple, length: sp.Expr) -> Callable:

@@ -20,11 +20,12 @@ membranes), input force directions (actuators) and readings (sensors).
 
 from __future__ import annotations
 
+import inspect
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, fields
 from enum import StrEnum
-from typing import ClassVar, NamedTuple, Protocol, Union
+from typing import Any, ClassVar, NamedTuple, Protocol, Union
 
 import sympy as sp
 
@@ -34,7 +35,7 @@ from ._geometry import skew
 __all__ = [
     "GROUND", "Block", "BodyState", "Condition", "Constraint", "Context", "Contribution", "Elastic",
     "Inertia", "Input", "Item", "Joint", "LagStates", "Named", "Output", "Rows", "SignalNaming",
-    "StaticLoad", "point_rows", "requirement_text",
+    "StaticLoad", "hessian_blocks", "point_rows", "requirement_text",
 ]
 
 GROUND = "ground"
@@ -43,7 +44,30 @@ GROUND = "ground"
 Block = tuple[str, str, sp.Matrix]
 
 #: ``hessian(lam)``: the tangent-stiffness blocks of an item's static force ``lam``.
+#: A Hessian that also takes ``convention`` (a point item's) gets the derivation's.
 Hessian = Callable[[sp.Matrix], list[Block]]
+
+
+def hessian_blocks(hessian: Callable, lam: Any, convention: str) -> list:
+    """The blocks of ``hessian(lam)`` in ``convention``.
+
+    Parameters
+    ----------
+    hessian : callable
+        An item's ``hessian``; one with a ``convention`` parameter (the point items')
+        is given it, any other is called as ``hessian(lam)``.
+    lam : Matrix or ndarray
+        The item's static force (its reaction or preload, one entry per row).
+    convention : {"consistent", "eom"}
+
+    Returns
+    -------
+    list of (str, str, 6x6 matrix)
+        ``(row body, column body, block)``.
+    """
+    if "convention" in inspect.signature(hessian).parameters:
+        return hessian(lam, convention=convention)
+    return hessian(lam)
 
 
 class SignalNaming(NamedTuple):

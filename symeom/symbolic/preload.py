@@ -38,7 +38,7 @@ import numpy as np
 import sympy as sp
 
 from ..errors import StaticEquilibriumError
-from ..items._hessians import hessian_blocks
+from ..items.api import hessian_blocks
 from .assembly import Assembly, Placed, assemble
 from .blocks import Accumulator, ReducedRows, canonical, padded_maps
 from .generic import GenericMatrix, generic_point, generic_zero

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 import sympy as sp
 
-from ...items._hessians import hessian_blocks
+from ...items.api import hessian_blocks
 
 __all__ = ["float_hessian"]
 
