@@ -13,7 +13,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
@@ -23,6 +23,9 @@ from ..parameters import to_sympy
 from ._core import model_parameters
 from .deflation import nonzero_modes
 from .modal import modal_order
+
+if TYPE_CHECKING:
+    from ..symbolic.reduction import CoordinateSpec
 
 __all__ = ["BodyModes", "body_mode_motions"]
 
@@ -62,7 +65,7 @@ def _values(eqs: Any, params: Mapping[str, Any]) -> dict:
     return out
 
 
-def body_maps(eqs: Any, coordinates: Sequence[str] | None = None, *,
+def body_maps(eqs: Any, coordinates: Sequence[CoordinateSpec] | None = None, *,
               params: Mapping[str, Any] | None = None, **kwargs: float
               ) -> tuple[list[str], np.ndarray, np.ndarray]:
     """``(bodies, locations, T)`` with ``T`` of shape (nbodies, 6, nq) at ``params``.
@@ -107,8 +110,9 @@ def body_maps(eqs: Any, coordinates: Sequence[str] | None = None, *,
     return names, locs, T
 
 
-def body_mode_motions(eqs: Any, compiled: Any = None, coordinates: Sequence[str] | None = None,
-                      *, deflate: bool = False,
+def body_mode_motions(eqs: Any, compiled: Any = None,
+                      coordinates: Sequence[CoordinateSpec] | None = None, *,
+                      deflate: bool = False,
                       params: Mapping[str, Any] | None = None, **kwargs: float) -> BodyModes:
     """Every body's motion in every mode of ``eqs`` at ``params``.
 

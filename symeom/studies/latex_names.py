@@ -44,7 +44,7 @@ class _Parser:
         self.tokens = [m for m in _TOKEN.finditer(source) if not m.group(5)]
         self.at = 0
 
-    def _peek(self):
+    def _peek(self) -> re.Match[str] | None:
         return self.tokens[self.at] if self.at < len(self.tokens) else None
 
     def _digit_after(self) -> bool:

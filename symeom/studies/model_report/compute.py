@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import numpy.typing as npt
 import sympy as sp
 
 from ...analysis import (
@@ -24,6 +26,10 @@ from ...analysis.screw import ScrewAxis, rotation_centres
 from ...errors import ModelError
 from ...parameters import to_sympy
 from .drawing import Drawing, draw_model
+
+if TYPE_CHECKING:
+    from ...symbolic import Equations
+    from ...symbolic.reduction import CoordinateSpec
 
 __all__ = ["ModelReport", "compute_report", "frequency_grid", "modes_at"]
 
@@ -155,7 +161,7 @@ def frequency_grid(table: Any, quick: bool = False) -> np.ndarray:
     return default_frequency_grid_hz(table.eigenvalues, 0.02 if quick else 0.005)
 
 
-def _pairs(eqs, nf: int) -> list[tuple[int, int]]:
+def _pairs(eqs: Equations, nf: int) -> list[tuple[int, int]]:
     ny, nu = len(eqs.outputs), len(eqs.inputs)
     allp = [(o, i) for o in range(ny) for i in range(nu)]
     if len(allp) <= MAX_PAIRS:
@@ -184,8 +190,10 @@ def _duration(roots: np.ndarray) -> float:
     return float(np.clip(max(slow), 20 * fast, 5e4 * fast))
 
 
-def compute_report(eqs, point: dict, sweep_parameter: str | None, sweep_values,
-                   coordinates=None, quick: bool = False, say=lambda text: None,
+def compute_report(eqs: Equations, point: dict, sweep_parameter: str | None,
+                   sweep_values: npt.ArrayLike | None,
+                   coordinates: Sequence[CoordinateSpec] | None = None, quick: bool = False,
+                   say: Callable[[str], None] = lambda text: None,
                    compiled: Any = None) -> ModelReport:
     """Compute a report of ``eqs`` at ``point``, swept over ``sweep_values``.
 
@@ -195,7 +203,8 @@ def compute_report(eqs, point: dict, sweep_parameter: str | None, sweep_values,
     point : dict of str to float
         Parameter values of the reported point (others at their defaults).
     sweep_parameter : str or None
-    sweep_values : array_like
+    sweep_values : array_like or None
+        Unused without ``sweep_parameter``.
     coordinates : list, optional
         The coordinate specs of the derivation (for the body motions).
     quick : bool

@@ -15,10 +15,17 @@ animation (a point of body ``b`` at ``p`` moves by ``d_b + theta_b x (p - c_b)``
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+    from ...symbolic import System
 
 __all__ = ["Drawing", "Primitive", "draw_model", "isometric_figure", "projection"]
 
@@ -61,19 +68,19 @@ class Drawing:
         return P if self.z_up else P @ np.diag([1.0, -1.0, -1.0])
 
 
-def _num(v, values: dict) -> np.ndarray:
+def _num(v: sp.MatrixBase | Sequence[sp.Expr | float], values: dict) -> np.ndarray:
     m = sp.Matrix(list(v) if not isinstance(v, sp.MatrixBase) else v)
     return np.array(m.xreplace(values).evalf(), dtype=float).ravel()
 
 
-def _scalar(v, values: dict) -> float:
+def _scalar(v: sp.Expr | float, values: dict) -> float:
     try:
         return float(sp.sympify(v).xreplace(values).evalf())
     except (TypeError, ValueError):
         return float("nan")
 
 
-def draw_model(system, values: dict) -> Drawing:
+def draw_model(system: System, values: dict) -> Drawing:
     """The primitives of every item of ``system`` with the symbols at ``values``.
 
     Parameters
@@ -160,7 +167,7 @@ def projection(azimuth_deg: float = -60.0, elevation_deg: float = 25.0) -> np.nd
     return np.vstack([right, up])
 
 
-def isometric_figure(drawing: Drawing, title: str = ""):
+def isometric_figure(drawing: Drawing, title: str = "") -> Figure:
     """A matplotlib figure of the drawing in one axonometric view."""
     from matplotlib.figure import Figure
 

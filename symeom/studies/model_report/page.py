@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import html
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
@@ -13,6 +14,11 @@ from ..latex_names import name_markup
 from .animation import animation_html
 from .drawing import isometric_figure
 from .tables import item_rows, numeric_matrices
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+    from .compute import ModelReport
 
 __all__ = ["render_page"]
 
@@ -26,7 +32,7 @@ SECTIONS = (("model", "The model"), ("statics", "Static equilibrium"),
             ("frequency", "Frequency response"), ("time", "Time response"))
 
 
-def _fig(rows=1, cols=1, h=3.6):
+def _fig(rows: int = 1, cols: int = 1, h: float = 3.6) -> tuple[Figure, np.ndarray]:
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(8, h * rows))
@@ -35,7 +41,7 @@ def _fig(rows=1, cols=1, h=3.6):
     return fig, fig.subplots(rows, cols, squeeze=False)
 
 
-def _mode_label(r, k: int) -> str:
+def _mode_label(r: ModelReport, k: int) -> str:
     row = r.modal.rows[k]
     s = row.eigenvalue
     if abs(s.imag) > 0:
@@ -43,13 +49,13 @@ def _mode_label(r, k: int) -> str:
     return f"mode {k + 1}: real root {s.real:.4g} 1/s"
 
 
-def _modes_to_show(r) -> list[int]:
+def _modes_to_show(r: ModelReport) -> list[int]:
     """One row per real root and per pair (``+Im`` member); the modal table holds no
     structural zero root."""
     return [k for k, s in enumerate(np.asarray(r.modal.eigenvalues)) if s.imag >= 0]
 
 
-def render_page(r, out: Path | None, label: str) -> HtmlReport:
+def render_page(r: ModelReport, out: Path | None, label: str) -> HtmlReport:
     """The page of the report ``r`` (figures also written to ``out`` when given)."""
     eqs = r.equations
     page = HtmlReport(f"symeom report: {label}", out)
@@ -179,7 +185,7 @@ def render_page(r, out: Path | None, label: str) -> HtmlReport:
     return page
 
 
-def _sweep_figures(page, r) -> None:
+def _sweep_figures(page: HtmlReport, r: ModelReport) -> None:
     x, s = r.sweep_values, r.sweep_roots
     fig, ax = _fig(2, 2, 3.0)
     wn = np.abs(s) / (2 * np.pi)
@@ -202,7 +208,7 @@ def _sweep_figures(page, r) -> None:
                 "(structural zero roots left out; dotted: crossings)")
 
 
-def _bode(page, r) -> None:
+def _bode(page: HtmlReport, r: ModelReport) -> None:
     eqs, fr = r.equations, r.frequency
     fig, ax = _fig(2, 1, 2.8)
     for o, i in r.pairs:
@@ -219,7 +225,7 @@ def _bode(page, r) -> None:
     page.figure(fig, "bode", f"Bode plots ({len(r.pairs)} pairs{rest})")
 
 
-def _time(page, r) -> None:
+def _time(page: HtmlReport, r: ModelReport) -> None:
     eqs = r.equations
     fig, ax = _fig(2, 1, 2.6)
     for o, i in r.pairs:

@@ -5,8 +5,9 @@ from __future__ import annotations
 import json
 import sys
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -19,6 +20,9 @@ from ..output import (
     write_csv_rows,
 )
 from .compute import ModelReport, compute_report
+
+if TYPE_CHECKING:
+    from ...symbolic.reduction import CoordinateSpec
 
 __all__ = ["MARKER", "OutputFolderError", "default_sweep", "report"]
 
@@ -53,8 +57,8 @@ def default_sweep(module: Any, quick: bool = False) -> tuple[str | None, np.ndar
 
 def report(system_or_equations: Any, sweep: dict | None = None, out: str | Path | None = None,
            point: dict | None = None, convention: str = "consistent", quick: bool = False,
-           coordinates=None, progress: bool = False, label: str | None = None,
-           compiled: Any = None) -> ModelReport:
+           coordinates: Sequence[CoordinateSpec] | None = None, progress: bool = False,
+           label: str | None = None, compiled: Any = None) -> ModelReport:
     """A report of a model: modes, sweep and crossings, rotation centres, responses.
 
     Parameters
@@ -140,7 +144,8 @@ def report(system_or_equations: Any, sweep: dict | None = None, out: str | Path 
     return res
 
 
-def write_report(res: ModelReport, target: Path, label: str, say=lambda text: None) -> Path:
+def write_report(res: ModelReport, target: Path, label: str,
+                 say: Callable[[str], None] = lambda text: None) -> Path:
     """Write the report folder (atomic; see :mod:`symeom.studies.output`)."""
     from .page import render_page
 

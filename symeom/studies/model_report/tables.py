@@ -2,12 +2,20 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy as sp
 
 from ...parameters import to_sympy
+
+if TYPE_CHECKING:
+    from ...analysis.crossings import Crossing
+    from ...symbolic import System
+
+#: a ModelReport (not imported, even for the type checker: compute imports this module,
+#: and tests/test_layout.py forbids import cycles, TYPE_CHECKING ones included)
+_Report = Any
 
 __all__ = ["item_rows", "numeric_matrices", "report_tables"]
 
@@ -21,7 +29,7 @@ def _text(v: Any) -> str:
         return str(v)
 
 
-def item_rows(system) -> list[list[str]]:
+def item_rows(system: System) -> list[list[str]]:
     """``[type, name, bodies, location(s)]`` of every item."""
     rows = []
     for item in system:
@@ -37,7 +45,7 @@ def item_rows(system) -> list[list[str]]:
     return rows
 
 
-def numeric_matrices(report) -> dict[str, np.ndarray]:
+def numeric_matrices(report: _Report) -> dict[str, np.ndarray]:
     """``M, C, K, F, G`` at the reported point."""
     if "matrices" in report._cache:
         return report._cache["matrices"]
@@ -65,7 +73,7 @@ def _c(z: complex) -> list[float]:
     return [float(np.real(z)), float(np.imag(z))]
 
 
-def report_tables(r) -> dict[str, tuple[list[str], list[list]]]:
+def report_tables(r: _Report) -> dict[str, tuple[list[str], list[list]]]:
     """``name: (header, rows)`` of every table of the report ``r``."""
     eqs = r.equations
     t: dict[str, tuple[list[str], list[list]]] = {}
@@ -122,16 +130,16 @@ def report_tables(r) -> dict[str, tuple[list[str], list[list]]]:
             header = ["t_s"] + [f"{eqs.outputs[o]}/{eqs.inputs[i]}" for o, i in cols]
             t[kind] = (header, [[float(r.time_s[k])] + [float(y[o, i, k]) for o, i in cols]
                                 for k in range(r.time_s.size)])
-    for name, m in numeric_matrices(r).items():
-        t[f"matrix_{name}"] = ([f"col{j}" for j in range(m.shape[1])],
-                               [list(map(float, row)) for row in m])
+    for name, matrix in numeric_matrices(r).items():
+        t[f"matrix_{name}"] = ([f"col{j}" for j in range(matrix.shape[1])],
+                               [list(map(float, row)) for row in matrix])
     return t
 
 
-def _preloads(r) -> dict[str, np.ndarray]:
+def _preloads(r: _Report) -> dict[str, np.ndarray]:
     eqs = r.equations
     subs = {p.symbol: to_sympy(r.point.get(p.name, p.default)) for p in eqs.parameters}
-    out = {}
+    out: dict[str, np.ndarray] = {}
     import warnings
 
     from ...errors import ModelWarning
@@ -148,7 +156,7 @@ def _preloads(r) -> dict[str, np.ndarray]:
     return out
 
 
-def dominant_at(r, c) -> str:
+def dominant_at(r: _Report, c: Crossing) -> str:
     """The coordinate that dominates the mode of crossing ``c`` (at the crossing)."""
     from ...analysis import mode_shapes
 
