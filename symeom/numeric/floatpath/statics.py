@@ -4,8 +4,16 @@ The exact path's :class:`symeom.symbolic.preload.Statics`, in NumPy: the
 unknown elastic forces from ``T^T H_u^T lam_u = -T^T f`` (determinate) or from
 the linear static problem with the items' stiffness (indeterminate); the
 constraint forces from ``J^T lam_c = -(f + H^T lam_e)``, redundant ones shared
-by least norm; the same :class:`~symeom.errors.StaticEquilibriumError` where
-no forces balance the loads.  The static problem is solved only when some
+by least norm (the pseudo-inverse); the same
+:class:`~symeom.errors.StaticEquilibriumError` where no forces balance the loads.
+Indeterminate systems are solved as the forces of least complementary energy
+(``lam_u = W pinv(T^T H_u^T W) rhs``, ``W W^T = S_u``), which are the exact
+path's ``S_u H_u T x`` for any solution ``x`` of its stiffness problem, without
+forming that problem's squared condition.  Entries of ``T^T H^T`` and ``T^T f``
+below ``NOISE`` of their Cauchy-Schwarz bound are roundings of zero and are
+zeroed before any rank decision (the float ``T`` is accurate to ~1e-13 of its
+columns where coordinates are badly scaled; kept, such a row of noise passes the
+equilibrated rank test as independent).  The static problem is solved only when some
 item's Hessian survives the reduction, as in the exact path.  Zero tests are
 relative to the size of the loads (``1e-9``, as the exact path's numeric
 branch).
@@ -26,6 +34,9 @@ from .rank import independent_rows, rank
 __all__ = ["FloatStatics"]
 
 ZERO = 1e-9
+#: Size, relative to its Cauchy-Schwarz bound, below which an entry of ``T^T H^T`` or
+#: ``T^T f`` is a rounding of zero.
+NOISE = 1e-11
 
 
 class FloatStatics:
@@ -111,6 +122,20 @@ class FloatStatics:
                 rhs = rhs - T.T @ (it.rows.T @ lam)
         A = np.column_stack([T.T @ it.rows[r] for it, r in unknown]) if unknown else \
             np.zeros((self.part.nq, 0))
+        # Rounding of zeros: T comes from a float null-space solve (relative error up to
+        # ~1e-13 of its columns where the coordinates are badly scaled), so an entry that
+        # is zero in exact arithmetic (a vertical spring's force along the chassis' y, by
+        # left-right cancellation) is noise of that size relative to the Cauchy-Schwarz
+        # bound |T_i| |row_j|.  Left in, the rank tests below (which equilibrate rows)
+        # would count such a row as independent and solve on noise.
+        t_norm = np.linalg.norm(T, axis=0)
+        if unknown:
+            r_norm = np.array([np.linalg.norm(it.rows[r]) for it, r in unknown])
+            A[np.abs(A) <= NOISE * np.outer(t_norm, r_norm)] = 0.0
+        f_norm = float(np.linalg.norm(self.fa.load)) + sum(
+            float(np.linalg.norm(it.rows.T @ lam)) for it in self.fa.elastic
+            if np.any(lam := known[id(it)]))
+        rhs[np.abs(rhs) <= NOISE * t_norm * f_norm] = 0.0
         return known, unknown, A, rhs
 
     def _scale(self) -> float:
@@ -154,17 +179,21 @@ class FloatStatics:
             return out
         nq = self.part.nq
         if rank(A) == A.shape[1]:
-            rows = independent_rows(A)[0]
-            lam_u = np.linalg.solve(A[rows], rhs[rows])
             if rank(np.column_stack([A, rhs])) > A.shape[1]:
                 self._unbalanced_part(A, rhs)
+            # the unique solution, from the equilibrated system (T's coordinates can be
+            # scaled by 1e5 where a coordinate barely moves the items)
+            Dr, Dc = _row_scale(A), _column_scale(A)
+            z, *_ = np.linalg.lstsq(Dr[:, None] * A * Dc, Dr * rhs, rcond=None)
+            lam_u = Dc * z
         else:
             K = np.zeros((nq, nq))
             by_item: dict[int, list] = {}
-            for it, r in unknown:
-                by_item.setdefault(id(it), [it, []])[1].append(r)
-            for it, rs in by_item.values():
-                H = it.rows[rs] @ self.part.T
+            for k, (it, r) in enumerate(unknown):
+                by_item.setdefault(id(it), [it, [], []])[1].append(r)
+                by_item[id(it)][2].append(k)
+            for it, rs, ks in by_item.values():
+                H = A[:, ks].T
                 K += H.T @ as_float(it.record.stiffness)[np.ix_(rs, rs)] @ H
             rk = rank(K)
             if rk < nq and rank(np.column_stack([K, rhs])) > rk:
@@ -172,14 +201,27 @@ class FloatStatics:
                     None, "statically indeterminate, and the stiffness of the flexible items "
                           "does not fix the preloads either (a loaded mechanism, or redundant "
                           "rigid constraints)")
-            keep = independent_rows(K)[0]
-            x = np.zeros(nq)
-            x[keep] = np.linalg.solve(K[np.ix_(keep, keep)], rhs[keep])
-            lam_u = np.array([as_float(it.record.stiffness)[r] @ (it.rows @ (self.part.T @ x))
-                              for it, r in unknown])
+            W = _stiffness_root(by_item.values(), len(unknown))
+            if W is not None:
+                lam_u = _least_complementary_energy(A, W, rhs)
+            else:
+                lam_u = self._solve_stiffness(K, A, rhs, by_item, len(unknown))
         for k, (it, r) in enumerate(unknown):
             out[id(it)][r] = lam_u[k]
         return out
+
+    @staticmethod
+    def _solve_stiffness(K: np.ndarray, A: np.ndarray, rhs: np.ndarray, by_item: dict,
+                         n: int) -> np.ndarray:
+        """The exact path's recipe as it is, for an indefinite stiffness: ``K x = rhs`` on
+        the independent rows of ``K``, the other coordinates at zero, ``lam_u = S H x``."""
+        keep = independent_rows(K)[0]
+        x = np.zeros(K.shape[0])
+        x[keep] = np.linalg.solve(K[np.ix_(keep, keep)], rhs[keep])
+        lam_u = np.zeros(n)
+        for it, rs, ks in by_item.values():
+            lam_u[ks] = as_float(it.record.stiffness)[np.ix_(rs, rs)] @ (A[:, ks].T @ x)
+        return lam_u
 
     # ------------------------------------------------------------ the constraint forces
     @cached_property
@@ -196,20 +238,11 @@ class FloatStatics:
         if not cons:
             return {}
         Jt = np.vstack([c.rows for c in cons]).T
-        owners = [(c, r) for c in cons for r in range(c.rows.shape[0])]
-        keep = [k for k, (c, r) in enumerate(owners) if (id(c.placed), r) not in self.dropped]
-        Jk = Jt[:, keep]
-        rows = independent_rows(Jk)[0]
-        square = Jk[rows]
-        lam_k = np.linalg.solve(square, need[rows])
-        if len(keep) == Jt.shape[1]:
-            lam = lam_k
-        else:
-            P = np.zeros((Jt.shape[1], len(keep)))
-            P[keep, np.arange(len(keep))] = 1.0
-            other = [c for c in range(Jt.shape[1]) if c not in keep]
-            P[other, :] = np.linalg.solve(square, Jt[np.ix_(rows, other)]).T
-            lam = P @ np.linalg.solve(P.T @ P, lam_k)
+        # Redundant constraints share by least norm, as the exact path's
+        # ``P (P^T P)^-1 lam_keep`` (which is the least-norm solution of ``J^T lam = need``
+        # whichever rows are declared redundant): the pseudo-inverse, with singular values
+        # below 1e-10 of the largest taken as zero (rounding of the geometry is ~1e-16).
+        lam, *_ = np.linalg.lstsq(Jt, need, rcond=1e-10)
         out, k = {}, 0
         for c in cons:
             nr = c.rows.shape[0]
@@ -235,3 +268,50 @@ class FloatStatics:
         out = {it.name: self.constraint_forces[id(it)] for it in self.fa.constraints}
         out.update({it.name: self.elastic_forces[id(it)] for it in self.fa.elastic})
         return out
+
+
+def _row_scale(a: np.ndarray) -> np.ndarray:
+    """One over the largest entry of each row (one for a zero row)."""
+    m = np.abs(a).max(axis=1) if a.size else np.ones(a.shape[0])
+    m[m == 0] = 1.0
+    return 1.0 / m
+
+
+def _column_scale(a: np.ndarray) -> np.ndarray:
+    return _row_scale(a.T)
+
+
+def _stiffness_root(items: Any, n: int) -> np.ndarray | None:
+    """``W`` with ``W W^T = S_u`` (block by item, from the symmetric eigen-decomposition),
+    or None if some block is not symmetric positive semi-definite."""
+    W = np.zeros((n, n))
+    for it, rs, ks in items:
+        S = as_float(it.record.stiffness)[np.ix_(rs, rs)]
+        size = float(np.abs(S).max())
+        if np.abs(S - S.T).max() > 1e-12 * size:
+            return None
+        w, V = np.linalg.eigh((S + S.T) / 2)
+        if w.min() < -1e-12 * size:
+            return None
+        W[np.ix_(ks, ks)] = V * np.sqrt(np.clip(w, 0.0, None))
+    return W
+
+
+def _least_complementary_energy(A: np.ndarray, W: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """The exact path's ``lam_u = S H x`` with ``(H^T S H) x = rhs``, as the forces of least
+    complementary energy ``lam^T S^-1 lam / 2`` among those in equilibrium.
+
+    With ``S = W W^T`` and ``B = A W``, ``lam = W y`` where ``y = B^T x`` is the least-norm
+    solution of ``B y = rhs`` (whatever solution ``x`` the exact path picks): a truncated
+    SVD of ``B``, never of ``K = B B^T`` (whose condition is the square, 1e16 for a car
+    whose coordinates are scaled by 1e5).  Scaling the rows of ``B y = rhs`` leaves its
+    solutions, hence the least-norm one, unchanged: so the rows are equilibrated, and the
+    rank is the scale-free one of :func:`.rank.rank`."""
+    B = A @ W
+    r = rank(B)
+    if r == 0:
+        return np.zeros(A.shape[1])
+    Dr = _row_scale(B)
+    U, sv, Vt = np.linalg.svd(Dr[:, None] * B, full_matrices=False)
+    y = Vt[:r].T @ ((U[:, :r].T @ (Dr * rhs)) / sv[:r])
+    return W @ y
