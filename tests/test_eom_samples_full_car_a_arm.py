@@ -49,6 +49,7 @@ from a_arm_checks import (
     spring_rate_ratio,
 )
 from eom_checks import assert_symbolic_equals_numeric
+from float_checks import assert_float_equals_exact
 from sample_checks import transfer_of
 
 import symeom
@@ -148,9 +149,30 @@ def test_steady_cornering_ackermann_and_understeer(eqs, num):
     assert K_model == pytest.approx(K_hand, rel=1e-3)
 
 
+@pytest.fixture(scope="module")
+def exact_numeric():
+    return symeom.derive(sample.full_car_a_arm())
+
+
 @pytest.mark.slow
-def test_symbolic_equals_numeric(eqs):
-    assert_symbolic_equals_numeric(eqs, symeom.derive(sample.full_car_a_arm()))
+def test_symbolic_equals_numeric(eqs, exact_numeric):
+    assert_symbolic_equals_numeric(eqs, exact_numeric)
+
+
+@pytest.mark.slow
+def test_float_path_equals_exact_path(exact_numeric):
+    """``derive_numeric`` equals the exact path (matrices, roots, every preload) and gives
+    the hand loads of check 2: the statically indeterminate car (four tyres, four springs,
+    two anti-roll bars on a free chassis) once had its float preloads off by 4 %."""
+    num = symeom.derive_numeric(sample.full_car_a_arm())
+    assert_float_equals_exact(exact_numeric, num)
+    g, m, a, b = D["g"], D["m"], D["a"], D["b"]
+    for c in ("LF", "RF", "LR", "RR"):
+        front = c[1] == "F"
+        Z = g * (m * (b if front else a) / (2 * (a + b)) + (D["muf"] if front else D["mur"]))
+        assert num.preloads[f"{c} tire, Z"][0] == pytest.approx(Z, rel=1e-9)
+    for bar in ("F anti-roll", "R anti-roll"):
+        assert abs(num.preloads[bar][0]) < 1e-9 * Z
 
 
 def test_zero_speed_refused():

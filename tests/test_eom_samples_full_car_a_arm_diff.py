@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import pytest
 from a_arm_checks import a_arm_motion, assert_mirror_symmetric, point_velocity, spring_rate_ratio
+from float_checks import assert_float_equals_exact
 from sample_checks import matrices
 
 import symeom
@@ -38,15 +39,40 @@ pytestmark = pytest.mark.slow
 D = {p.name: p.default for p in sample.PARAMETERS}
 
 
-@pytest.fixture(scope="module")
-def eqs():
+def car():
+    """The sample with a spin sensor per wheel."""
     s = sample.full_car_a_arm_diff()
     for c, x, y in (("LF", D["a"], D["tf"] / 2), ("RF", D["a"], -D["tf"] / 2),
                     ("LR", -D["b"], D["tr"] / 2), ("RR", -D["b"], -D["tr"] / 2)):
         s.add(Sensor(f"{c} spin", (f"{c} Wheel+hub", "Chassis"),
                      ((x, y, D["r"]), (x, y - 0.1, D["r"])), twist=True, order=2,
                      units="rad/s"))
-    return symeom.derive(s)
+    return s
+
+
+@pytest.fixture(scope="module")
+def eqs():
+    return symeom.derive(car())
+
+
+def test_float_path_equals_exact_path(eqs):
+    """``derive_numeric`` equals the exact path (matrices, roots, every preload) and gives
+    the hand tyre loads: it once gave 8306 / 1119 N front tyres and an unstable root at
+    +0.20 1/s on this statically indeterminate car.
+
+    The free car's zero roots are compared by count up to 1e-3 of the spectral radius
+    (70 1/s): in exact arithmetic (the exact state matrix over the rationals) zero is a
+    triple root (nullities 2, 3, 3 of ``A``, ``A^2``, ``A^4``: the free rolling ``x`` a
+    Jordan chain, ``y`` simple) next to a real root at +9.2e-6 1/s (the heading); in
+    floats, of either path, that defective cluster splits by a root of the rounding, to
+    about 0.01 1/s (1.7e-4 of the radius), while the next root is at 5.9 1/s."""
+    num = symeom.derive_numeric(car())
+    assert_float_equals_exact(eqs, num, zero_roots=1e-3)
+    g, m, a, b = D["g"], D["m"], D["a"], D["b"]
+    for c in ("LF", "RF", "LR", "RR"):
+        front = c[1] == "F"
+        Z = g * (m * (b if front else a) / (2 * (a + b)) + (D["muf"] if front else D["mur"]))
+        assert num.preloads[f"{c} Tire Z"][0] == pytest.approx(Z, rel=1e-9)
 
 
 @pytest.fixture(scope="module")

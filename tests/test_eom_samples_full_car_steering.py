@@ -38,6 +38,7 @@ from a_arm_checks import (
     spring_rate_ratio,
 )
 from eom_checks import assert_symbolic_equals_numeric
+from float_checks import assert_float_equals_exact
 
 import symeom
 from symeom import Sensor
@@ -126,9 +127,25 @@ def test_steering_ratio_by_hand(eqs, num):
         assert Cq[eqs.outputs.index(wheel), rack] == 0
 
 
+@pytest.fixture(scope="module")
+def exact_numeric():
+    return symeom.derive(car(), coordinates=COORDINATES)
+
+
 @pytest.mark.slow
-def test_symbolic_equals_numeric(eqs):
-    assert_symbolic_equals_numeric(eqs, symeom.derive(car(), coordinates=COORDINATES))
+def test_symbolic_equals_numeric(eqs, exact_numeric):
+    assert_symbolic_equals_numeric(eqs, exact_numeric)
+
+
+@pytest.mark.slow
+def test_float_path_equals_exact_path(exact_numeric):
+    """``derive_numeric`` equals the exact path (matrices, roots, every preload): it once
+    refused this statically indeterminate car as 'unbalanced along some coordinate'."""
+    num = symeom.derive_numeric(car(), coordinates=COORDINATES)
+    assert_float_equals_exact(exact_numeric, num)
+    for c in ("LF", "LR", "RF", "RR"):
+        Z = D["g"] * (D["m"] / 4 + (D["muf"] if c[1] == "F" else D["mur"]))
+        assert num.preloads[f"{c} Tire, Z"][0] == pytest.approx(Z, rel=1e-9)
 
 
 def test_zero_speed_refused():

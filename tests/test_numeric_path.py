@@ -59,7 +59,11 @@ def _exact_as_numeric(eqs) -> NumericEquations:
                             eqs.outputs, **fields)
 
 
-def assert_same(exact, num) -> None:
+def assert_same(exact, num, relative_to: str = "entry", zero_roots: float = 1e-4) -> None:
+    """``relative_to``: "entry" (each matrix's largest entry) or "norm" (its 2-norm, for
+    coordinates scaled so badly that one entry is a small part of the matrix);
+    ``zero_roots``: roots below this fraction of the spectral radius are compared by count
+    (a defective cluster of zeros splits by a root of the rounding)."""
     for key in ("coordinates", "speeds", "inputs", "outputs"):
         assert list(getattr(num, key)) == list(getattr(exact, key)), key
     ref = {n: _float(getattr(exact, n)) for n in MATRICES}
@@ -69,7 +73,8 @@ def assert_same(exact, num) -> None:
         assert a.shape == b.shape, n
         if not a.size:
             continue
-        scale = np.abs(a).max() or overall
+        scale = (np.abs(a).max() if relative_to == "entry" else np.linalg.norm(a, 2)) \
+            or overall
         err = np.abs(a - b).max() / scale
         assert err <= 1e-12, f"{n}: differs by {err:.2e} of its largest entry"
     Ae = _exact_as_numeric(exact).compile().state_space().A
@@ -80,7 +85,7 @@ def assert_same(exact, num) -> None:
     ea, left, right = scipy.linalg.eig(Ae, left=True, right=True)
     eb = np.linalg.eigvals(Af)
     radius = np.abs(ea).max()
-    small_a, small_b = np.abs(ea) < 1e-4 * radius, np.abs(eb) < 1e-4 * radius
+    small_a, small_b = np.abs(ea) < zero_roots * radius, np.abs(eb) < zero_roots * radius
     assert small_a.sum() == small_b.sum(), "number of (near) zero roots"
     # first-order sensitivity of each simple root to the difference of the state matrices
     kappa = np.linalg.norm(left, axis=0) * np.linalg.norm(right, axis=0) / np.abs(
