@@ -29,8 +29,8 @@ Shapes (``...`` is the broadcast shape of the parameter values)::
 
     matrices():
         M (..., 1, 1), C (..., 1, 1), K (..., 1, 1), F (..., 1, 1)
-        G (..., 1, 1), R (..., 1, 1), S (..., 1, 1), Cq (..., 1, 1)
-        Cv (..., 1, 1), Ca (..., 1, 1), D (..., 1, 1)
+        G (..., 1, 1), R (..., 1, 1), S (..., 1, 1), Fq (..., 1, 1)
+        Cq (..., 1, 1), Cv (..., 1, 1), Ca (..., 1, 1), D (..., 1, 1)
     state_space():
         A (..., 2, 2), B (..., 2, 1), C (..., 1, 2), D (..., 1, 1)
     eigenvalues(): (..., 2)
@@ -74,12 +74,18 @@ PARAMETERS = (
 STATES = ('block_z', 'block_z_dot')
 INPUTS = ('f',)
 OUTPUTS = ('z',)
-SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 1)), ('F', (1, 1)), ('G', (1, 1)), ('R', (1, 1)), ('S', (1, 1)), ('Cq', (1, 1)), ('Cv', (1, 1)), ('Ca', (1, 1)), ('D', (1, 1)))
+SHAPES = (('M', (1, 1)), ('C', (1, 1)), ('K', (1, 1)), ('F', (1, 1)), ('G', (1, 1)), ('R', (1, 1)), ('S', (1, 1)), ('Fq', (1, 1)), ('Cq', (1, 1)), ('Cv', (1, 1)), ('Ca', (1, 1)), ('D', (1, 1)))
 SPEED = 'V'
-_DEPENDS = (('M', ('m',)), ('C', ('V', 'span', 'chord', 'alpha0', 'rho')), ('K', ('k',)), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
-_ZERO = ('G', 'R', 'Cv', 'Ca', 'D')
-_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
+_DEPENDS = (('M', ('m',)), ('C', ('V', 'span', 'chord', 'alpha0', 'rho')), ('K', ('k',)), ('F', ()), ('G', ()), ('R', ()), ('S', ()), ('Fq', ()), ('Cq', ()), ('Cv', ()), ('Ca', ()), ('D', ()))
+_ZERO = ('G', 'R', 'Fq', 'Cv', 'Ca', 'D')
+_SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
+_CONDITIONS = (
+    ('block', 'mass', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('m',)),
+    ('wing', 'span', 'range', (0.0, True, None, False), 'ModelError', 'must be positive', ('span',)),
+    ('wing', 'chord', 'range', (0.0, True, None, False), 'ModelError', 'must be positive', ('chord',)),
+    ('wing', 'rho', 'range', (0.0, False, None, False), 'ModelError', 'must not be negative', ('rho',)),
+)
 
 
 class ModelError(ValueError):
@@ -117,6 +123,10 @@ class InertiaError(ModelError):
     """Negative mass, or an inertia matrix that is not positive (semi-)definite."""
 
 
+class MaterialError(ModelError):
+    """A material property outside its physical range (e.g. a non-positive modulus)."""
+
+
 class ModelWarning(UserWarning):
     """A legal but suspicious model (the message names the item and what to check)."""
 
@@ -131,7 +141,7 @@ class BadPointsWarning(ModelWarning, RuntimeWarning):
 
 
 class Matrices(NamedTuple):
-    """Numeric matrices of ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
+    """Numeric matrices of ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'``,
     ``y = Cq q + Cv v + Ca v' + D u``.
 
     Each field is an array of shape ``(..., rows, columns)``, where ``...`` is the
@@ -145,6 +155,7 @@ class Matrices(NamedTuple):
     G: np.ndarray
     R: np.ndarray
     S: np.ndarray
+    Fq: np.ndarray
     Cq: np.ndarray
     Cv: np.ndarray
     Ca: np.ndarray
@@ -233,20 +244,25 @@ def _balanced(A: np.ndarray) -> np.ndarray:
     return B
 
 
-def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
-    """Eigenvalues of one real square matrix, its ignorable states removed as exact zeros.
+def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
+               ) -> tuple[np.ndarray, int]:
+    """``(B, z)``: the number ``z`` of structural zero roots of one real square matrix and
+    a matrix ``B`` (size ``n - z``) whose eigenvalues are the other roots.
 
-    A state whose column (nothing depends on it: a lateral position) or whose row (it
-    depends on nothing and is fixed) vanishes carries a zero root exactly, and removing
-    its row and column leaves the other roots unchanged (block triangular).  Removing
-    one can free the next (the heading, once the lateral position is gone).  "Vanishes"
-    means entries at rounding level, at most ``rtol`` of the largest entry: a structural
-    zero, never a small physical root (a soft mode has a column of order one).  A null
-    space at the same rounding level that is not along the states (an ignorable
-    combination of coordinates) is then deflated by restricting the matrix to its
-    orthogonal complement (Kublanovskaya); the threshold ``rtol`` (16 ulps, not scaled
-    with the size) stays far below the smallest singular value of a stiff model's soft
-    mode (a long beam's first bending mode: 1e-13 of the largest)."""
+    This is symeom's one rank decision on structural zero roots (the eigenvalues of
+    compiled models, :mod:`symeom.analysis.deflation`, the stability and crossing
+    searches and the report all use it).  A state whose column (nothing depends on it:
+    a lateral position) or whose row (it depends on nothing and is fixed) vanishes
+    carries a zero root exactly, and removing its row and column leaves the other roots
+    unchanged (block triangular).  Removing one can free the next (the heading, once the
+    lateral position is gone).  "Vanishes" means entries at rounding level, at most
+    ``rtol`` of the largest entry: a structural zero, never a small physical root (a
+    soft mode has a column of order one).  A null space at the same rounding level that
+    is not along the states (an ignorable combination of coordinates) is then deflated
+    by restricting the matrix to its orthogonal complement (Kublanovskaya); the
+    threshold ``rtol`` (16 ulps, not scaled with the size) stays far below the smallest
+    singular value of a stiff model's soft mode (a long beam's first bending mode: 1e-13
+    of the largest).  ``A`` is balanced first (exact powers of two)."""
     B = _balanced(A)
     zeros = 0
     while B.shape[0]:
@@ -267,6 +283,13 @@ def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.n
         W = vh[: n - k].T  # B restricted to the complement of its null space
         B = W.T @ B @ W
         zeros += k
+    return B, zeros
+
+
+def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
+    """Eigenvalues of one real square matrix, its structural zero roots exact zeros
+    (:func:`_deflation` decides which) after the others."""
+    B, zeros = _deflation(A, rtol)
     rest = np.linalg.eigvals(B) if B.shape[0] else np.zeros(0)
     return np.concatenate([rest.astype(complex), np.zeros(zeros, dtype=complex)])
 
@@ -362,6 +385,132 @@ def _mass_problems(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return code, low
 
 
+def _condition_error(name: str) -> type[ModelError]:
+    """The error class an item raises for a value outside its condition, by name."""
+    return {"InertiaError": InertiaError, "MaterialError": MaterialError}.get(name, ModelError)
+
+
+def _inertia_checks(values: tuple, kind: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per point: not positive semi-definite, triangle inequality violated, and the sorted
+    principal moments, of ``kind`` "triangle" (three principal moments) or "inertia"
+    (``Ixx, Iyy, Izz, Ixy, Iyz, Izx``)."""
+    parts = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in values))
+    if kind == "triangle":
+        ev = np.sort(np.stack(parts, axis=-1), axis=-1)
+        indefinite = np.zeros(ev.shape[:-1], bool)
+    else:
+        ixx, iyy, izz, ixy, iyz, izx = parts
+        J = np.stack([ixx, -ixy, -izx, -ixy, iyy, -iyz, -izx, -iyz, izz], axis=-1)
+        J = np.where(np.isfinite(J), J, 0.0).reshape(ixx.shape + (3, 3))
+        ev = np.linalg.eigvalsh(J)
+        indefinite = ev[..., 0] < -1e-9 * np.maximum(np.abs(ev).max(axis=-1), 1e-300)
+    triangle = (ev[..., 0] > 0) & (ev[..., 2] > (ev[..., 0] + ev[..., 1]) * (1 + 1e-9))
+    return indefinite, triangle & ~indefinite, ev
+
+
+def _eigenvalues3(a: float, b: float, c: float, d: float, e: float, f: float
+                  ) -> tuple[float, float, float]:
+    """Ascending eigenvalues of the symmetric ``[[a, d, f], [d, b, e], [f, e, c]]`` in closed
+    form (the trigonometric solution of the characteristic cubic; O. K. Smith, 1961)."""
+    off = d * d + e * e + f * f
+    if off == 0:
+        lo, mid, hi = sorted((a, b, c))
+        return lo, mid, hi
+    q = (a + b + c) / 3
+    p = math.sqrt(((a - q) ** 2 + (b - q) ** 2 + (c - q) ** 2 + 2 * off) / 6)
+    if p == 0:
+        return q, q, q
+    a, b, c = (a - q) / p, (b - q) / p, (c - q) / p
+    d, e, f = d / p, e / p, f / p
+    r = (a * (b * c - e * e) - d * (d * c - e * f) + f * (d * e - b * f)) / 2
+    phi = math.acos(min(1.0, max(-1.0, r))) / 3
+    hi = q + 2 * p * math.cos(phi)
+    lo = q + 2 * p * math.cos(phi + 2 * math.pi / 3)
+    return lo, 3 * q - hi - lo, hi
+
+
+def _all_hold(conditions: tuple, results: tuple) -> bool:
+    """Whether every condition holds at a single point (plain floats: a few microseconds;
+    NaN counts as holding, as in the batch check, and is refused where it is computed)."""
+    k = 0
+    for _, _, kind, bounds, *_ in conditions:
+        if kind == "range":
+            v = float(results[k])
+            k += 1
+            lower, lower_strict, upper, upper_strict = bounds
+            if lower is not None and (v <= lower if lower_strict else v < lower):
+                return False
+            if upper is not None and (v >= upper if upper_strict else v > upper):
+                return False
+            continue
+        if kind == "triangle":
+            lo, mid, hi = sorted(float(x) for x in results[k : k + 3])
+            k += 3
+        else:
+            ixx, iyy, izz, ixy, iyz, izx = (float(x) for x in results[k : k + 6])
+            k += 6
+            lo, mid, hi = _eigenvalues3(ixx, iyy, izz, -ixy, -iyz, -izx)
+            if lo < -1e-9 * max(abs(lo), abs(hi), 1e-300):
+                return False
+        if lo > 0 and hi > (lo + mid) * (1 + 1e-9):
+            return False
+    return True
+
+
+def _condition_problems(model: Any, values: list[np.ndarray], batch: tuple[int, ...],
+                        offset: int = 0) -> tuple[list[np.ndarray], list]:
+    """The items' conditions on the symbolic fields of ``model``'s equations (a thickness
+    positive, a Poisson ratio in range, an inertia matrix positive semi-definite).
+
+    Returns the masks of the points that violate one and the problems, as
+    :meth:`_checked` collects them; at a single point (``batch == ()``) the first
+    violation raises the item's error, naming the item, the field and the value.
+    """
+    kernel = model._condition_kernel
+    if not model._conditions or kernel is None:
+        return [], []
+    with np.errstate(all="ignore"):
+        results = kernel(*values)
+    if not batch and _all_hold(model._conditions, results):  # the common case, in floats
+        return [], []
+    masks, problems, k = [], [], 0
+    for item, field, kind, bounds, error, requirement, names in model._conditions:
+        n = {"range": 1, "triangle": 3}.get(kind, 6)
+        vals, k = results[k : k + n], k + n
+        if kind == "range":
+            v = np.asarray(vals[0], dtype=float)
+            lower, lower_strict, upper, upper_strict = bounds
+            with np.errstate(invalid="ignore"):
+                bad = np.zeros(v.shape, bool)
+                if lower is not None:
+                    bad = bad | ((v <= lower) if lower_strict else (v < lower))
+                if upper is not None:
+                    bad = bad | ((v >= upper) if upper_strict else (v > upper))
+        else:
+            indefinite, triangle, ev = _inertia_checks(vals, kind)
+            bad = indefinite | triangle
+        if not bad.any():
+            continue
+        texts = []
+        for index in np.argwhere(bad)[:3]:
+            index = tuple(index)
+            if kind == "range":
+                what = f"{field} {requirement}, got {float(v[index]):.6g}"
+            else:
+                moments = ", ".join(f"{e:.6g}" for e in ev[index])
+                what = (f"inertia matrix is not positive semi-definite (eigenvalues "
+                        f"{moments})" if indefinite[index] else
+                        f"principal moments of inertia {moments} violate the triangle "
+                        "inequality: no body has them")
+            at = model._point(values, names, bad.shape, index, offset)
+            if not batch:
+                raise _condition_error(error)(item, f"{what} (model {model.name!r}, at {at})")
+            texts.append((_condition_error(error), f"item {item!r}: {what} at {at}"))
+        masks.append(bad)
+        problems.append((texts, int(bad.sum()) * int(np.prod(batch) // max(bad.size, 1))))
+    return masks, problems
+
+
 class _NumericCore:
     """Evaluation and checks behind :class:`NumericModel` (parameters, kernels, bad points)."""
 
@@ -379,6 +528,8 @@ class _NumericCore:
     _speed_powers: dict[str, tuple[int, ...]] | None
     _rows: list[int] | None
     _cols: list[int] | None
+    _conditions: tuple
+    _condition_kernel: Callable[..., tuple] | None
 
     def _error(self, cls: type[ModelError], problem: str) -> ModelError:
         """An exception ``cls`` whose message starts with the model name."""
@@ -506,12 +657,17 @@ class _NumericCore:
             return mats
         d = mats._asdict()
         if cols is not None:
-            for n in ("F", "G", "D"):
+            for n in ("F", "G", "Fq", "D"):
                 d[n] = d[n][..., :, cols]
         if rows is not None:
             for n in ("Cq", "Cv", "Ca", "D"):
                 d[n] = d[n][..., rows, :]
         return Matrices(**d)
+
+    def _condition_problems(self, values: list[np.ndarray], batch: tuple[int, ...],
+                            offset: int = 0) -> tuple[list[np.ndarray], list]:
+        """The items' conditions on their symbolic fields (:func:`_condition_problems`)."""
+        return _condition_problems(self, values, batch, offset)
 
     def _checked(self, values: list[np.ndarray], batch: tuple[int, ...], needs: Iterable[str],
                  offset: int = 0, solve: bool = True
@@ -523,8 +679,9 @@ class _NumericCore:
         problems found, ``(error class, [descriptions of up to 3 points], count)``.  At a
         single point (``batch == ()``) the first problem is raised instead.
         """
+        masks, problems = self._condition_problems(values, batch, offset)
         mats = self._select(self._evaluate(values))
-        problems, masks, fixed = [], [], {}
+        fixed = {}
         for name in needs:
             m = getattr(mats, name)
             if name == "M":
@@ -657,7 +814,9 @@ class ModelSpec(NamedTuple):
     ``depends``, the parameters each matrix depends on; ``zero``, the matrices that
     are identically zero; ``kernel(*values)``, the matrices at one point; ``speed``,
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
-    ``unused``, names accepted without effect.
+    ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
+    kind, bounds, error, requirement, parameter names)`` of what the items require of
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
     """
 
     name: str
@@ -673,13 +832,16 @@ class ModelSpec(NamedTuple):
     speed_powers: dict | None = None
     speed_kernel: Callable[..., tuple[list[np.ndarray], ...]] | None = None
     unused: tuple = ()
+    conditions: tuple = ()
+    condition_kernel: Callable[..., tuple] | None = None
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
         """The spec of a generated module's (or compiled source's) global names."""
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
-                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"])
+                   ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
 
 
 class NumericModel(_NumericCore):
@@ -732,7 +894,9 @@ class NumericModel(_NumericCore):
 
     def __init__(self, spec: ModelSpec):
         (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused) = spec
+         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
+        self._conditions = tuple(conditions)
+        self._condition_kernel = condition_kernel
         self.name = name
         self.parameter_table = tuple(tuple(p) for p in parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
@@ -820,13 +984,16 @@ class NumericModel(_NumericCore):
             Cq = Cq - mats.Ca @ MK
             Cv = Cv - mats.Ca @ MC
             D = D + mats.Ca @ MF
+        # q' = R q + S v + Fq u (Fq: inputs on first-order massless coordinates)
+        Bq = mats.Fq if "Fq" not in self._zero else None
         if has_g:
             MG = sol[3]
-            B = _block([[mats.S @ MG], [MF - MC @ MG]])
+            SG = mats.S @ MG
+            B = _block([[SG if Bq is None else SG + Bq], [MF - MC @ MG]])
             D = D + Cv @ MG
         else:
             nq, nu = mats.R.shape[-1], mats.F.shape[-1]
-            B = _block([[np.zeros((nq, nu))], [MF]])
+            B = _block([[np.zeros((nq, nu)) if Bq is None else Bq], [MF]])
         return A, B, _block([[Cq, Cv]]), D
 
     def state_space(self, *args: object, **params: ArrayLike) -> StateSpaceMatrices:
@@ -862,6 +1029,7 @@ class NumericModel(_NumericCore):
         None where a result is not finite or M is not symmetric positive definite: the
         general path then names the problem.
         """
+        self._condition_problems(values, ())  # a violated condition raises here
         with np.errstate(all="ignore"):
             mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
             M = mats.M
@@ -890,6 +1058,8 @@ class NumericModel(_NumericCore):
                 D = D + Cv @ MG
             else:
                 B[nq:] = MF
+            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
+                B[:nq] += mats.Fq
             C = np.empty((Cq.shape[0], nq + nv))
             C[:, :nq], C[:, nq:] = Cq, Cv
             # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
@@ -1067,12 +1237,13 @@ def _kernel(V, m, k, span, chord, alpha0, rho, g):
     _R = np.zeros((1, 1))
     _S = np.zeros((1, 1))
     _S[..., 0, 0] = 1
+    _Fq = np.zeros((1, 1))
     _Cq = np.zeros((1, 1))
     _Cq[..., 0, 0] = 1
     _Cv = np.zeros((1, 1))
     _Ca = np.zeros((1, 1))
     _D = np.zeros((1, 1))
-    return (_M, _C, _K, _F, _G, _R, _S, _Cq, _Cv, _Ca, _D)
+    return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
 
 
 def _speed_kernel(m, k, span, chord, alpha0, rho, g):
@@ -1093,7 +1264,12 @@ def _speed_kernel(m, k, span, chord, alpha0, rho, g):
     _S_p0[..., 0, 0] = 1
     _Cq_p0 = np.zeros((1, 1))
     _Cq_p0[..., 0, 0] = 1
-    return ((_M_p0,), (_C_p1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (_Cq_p0,), (), (), ())
+    return ((_M_p0,), (_C_p1,), (_K_p0,), (_F_p0,), (), (), (_S_p0,), (), (_Cq_p0,), (), (), ())
+
+
+def _condition_kernel(V, m, k, span, chord, alpha0, rho, g):
+    """The values the items' conditions bound (see ``_CONDITIONS``)."""
+    return (m, span, chord, rho,)
 
 
 _MODEL = NumericModel(ModelSpec.from_namespace(globals()))
