@@ -37,6 +37,9 @@ ZERO = 1e-9
 #: Size, relative to its Cauchy-Schwarz bound, below which an entry of ``T^T H^T`` or
 #: ``T^T f`` is a rounding of zero.
 NOISE = 1e-11
+#: Size, relative to the largest constraint reaction, below which a reaction from the
+#: pseudo-inverse is a rounding of zero.
+ZERO_REACTION = 1e-10
 
 
 class FloatStatics:
@@ -181,11 +184,8 @@ class FloatStatics:
         if rank(A) == A.shape[1]:
             if rank(np.column_stack([A, rhs])) > A.shape[1]:
                 self._unbalanced_part(A, rhs)
-            # the unique solution, from the equilibrated system (T's coordinates can be
-            # scaled by 1e5 where a coordinate barely moves the items)
-            Dr, Dc = _row_scale(A), _column_scale(A)
-            z, *_ = np.linalg.lstsq(Dr[:, None] * A * Dc, Dr * rhs, rcond=None)
-            lam_u = Dc * z
+            rows = independent_rows(A)[0]
+            lam_u = np.linalg.solve(A[rows], rhs[rows])
         else:
             K = np.zeros((nq, nq))
             by_item: dict[int, list] = {}
@@ -242,7 +242,20 @@ class FloatStatics:
         # ``P (P^T P)^-1 lam_keep`` (which is the least-norm solution of ``J^T lam = need``
         # whichever rows are declared redundant): the pseudo-inverse, with singular values
         # below 1e-10 of the largest taken as zero (rounding of the geometry is ~1e-16).
-        lam, *_ = np.linalg.lstsq(Jt, need, rcond=1e-10)
+        owners = [(c, r) for c in cons for r in range(c.rows.shape[0])]
+        if all((id(c.placed), r) not in self.dropped for c, r in owners):
+            # determinate: a square solve keeps structural zeros exact (a symmetric
+            # vehicle's lateral reactions), which an SVD smears to roundings; one step of
+            # refinement on all the rows by least squares recovers the digits a badly
+            # conditioned choice of rows loses (1e-8 on the full cars)
+            rows = independent_rows(Jt)[0]
+            lam = np.linalg.solve(Jt[rows], need[rows])
+            step, *_ = np.linalg.lstsq(Jt, need - Jt @ lam, rcond=1e-10)
+            step[(lam == 0) & (np.abs(step) <= ZERO_REACTION * np.abs(lam).max(initial=0.0))] = 0
+            lam = lam + step
+        else:
+            lam, *_ = np.linalg.lstsq(Jt, need, rcond=1e-10)
+            lam[np.abs(lam) <= ZERO_REACTION * np.abs(lam).max(initial=0.0)] = 0.0
         out, k = {}, 0
         for c in cons:
             nr = c.rows.shape[0]
@@ -275,10 +288,6 @@ def _row_scale(a: np.ndarray) -> np.ndarray:
     m = np.abs(a).max(axis=1) if a.size else np.ones(a.shape[0])
     m[m == 0] = 1.0
     return 1.0 / m
-
-
-def _column_scale(a: np.ndarray) -> np.ndarray:
-    return _row_scale(a.T)
 
 
 def _stiffness_root(items: Any, n: int) -> np.ndarray | None:
