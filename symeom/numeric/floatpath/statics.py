@@ -4,7 +4,8 @@ The exact path's :class:`symeom.symbolic.preload.Statics`, in NumPy: the
 unknown elastic forces from ``T^T H_u^T lam_u = -T^T f`` (determinate) or from
 the linear static problem with the items' stiffness (indeterminate); the
 constraint forces from ``J^T lam_c = -(f + H^T lam_e)``, redundant ones shared
-by least norm (the pseudo-inverse); the same
+by least norm (the pseudo-inverse; without redundancy a square solve refined
+once by least squares); the same
 :class:`~symeom.errors.StaticEquilibriumError` where no forces balance the loads.
 Indeterminate systems are solved as the forces of least complementary energy
 (``lam_u = W pinv(T^T H_u^T W) rhs``, ``W W^T = S_u``), which are the exact
