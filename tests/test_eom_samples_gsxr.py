@@ -370,8 +370,11 @@ def test_symbolic_derivation_equals_numeric():
             initial=1.0), err_msg=name)
     model = sym.compile()
     for u in (3.0, 45.0):
-        assert_same_roots(model.eigenvalues(u=u, kr=40000.0), roots(u=u, kr=40000.0),
-                          rtol=1e-9)
+        # the structural zeros (a defective cluster: doubles spread it by ~sqrt(eps), see
+        # roots_of) as a count; the others to 1e-9
+        got, want = model.eigenvalues(u=u, kr=40000.0), roots(u=u, kr=40000.0)
+        assert got.size - nonzero(got).size == want.size - nonzero(want).size
+        assert_same_roots(nonzero(got), nonzero(want), rtol=1e-9)
 
 
 def test_conventions_differ_only_through_the_dampers_and_the_slider():
