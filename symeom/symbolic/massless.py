@@ -61,20 +61,37 @@ def _refuse_all_massless(C: sp.Matrix, K: sp.Matrix, names: list[str],
                          body_of: Callable[[str], str]) -> None:
     """No coordinate has mass: say what the system is instead of blaming the constraints
     (unless a coordinate is held by nothing at all: that is the true reason)."""
-    free = _held_by_nothing(C, K, names)
+    refuse_all_massless(_held_by_nothing(C, K, names), names,
+                        all_damped=GenericMatrix(C).rank() == C.rows,
+                        has_stiffness=not generic_zero(K), body_of=body_of)
+
+
+def refuse_all_massless(free: list[str], names: list[str], *, all_damped: bool,
+                        has_stiffness: bool, body_of: Callable[[str], str | None]) -> None:
+    """Raise the refusal of a system in which no coordinate has mass.
+
+    The facts are decided by the caller in its own numbers (exactly here, in floats by
+    the float path), so both paths refuse alike: ``free``, the coordinates that
+    neither damping nor stiffness holds; ``all_damped``, whether ``C`` is regular (a
+    first-order system); ``has_stiffness``, whether ``K`` is not zero.
+
+    Raises
+    ------
+    UnderconstrainedError, NoDynamicsError
+    """
     if free:
         raise UnderconstrainedError(
             body_of(free[0]), f"massless body with coordinate '{free[0]}' that neither the "
                               "constraints nor any stiffness or damping determine: "
                               "constrain it, or give it mass")
     label = ", ".join(repr(n) for n in names)
-    if GenericMatrix(C).rank() == C.rows:
+    if all_damped:
         raise NoDynamicsError(None, f"no coordinate has mass ({label}): with its damping this "
                                     "is a first-order system C q' + K q = F u, with no "
                                     "second-order part; symeom's equations M v' + C v + K q "
                                     "need at least one coordinate with mass: give a body mass "
                                     "(or an inerter)")
-    if not generic_zero(K):
+    if has_stiffness:
         raise NoDynamicsError(None, f"no coordinate has mass ({label}) and not all are damped: "
                                     "the system is static (K q = F u) or partly first-order, "
                                     "with nothing to accelerate: give a body mass")

@@ -27,6 +27,7 @@ from ...errors import (
 )
 from ...symbolic.assembly import signal_name
 from ...symbolic.derivation import CONVENTIONS, _body_of, _speed_symbol, _unit_of
+from ...symbolic.massless import refuse_all_massless
 from ...symbolic.nominal import describe_motion, follows_constraints, nominal_motion_error
 from ...symbolic.reduction import CoordinateSpec, default_preference, redundancy_message
 from .assembly import FloatAssembly, NotANumber, as_float, float_assembly
@@ -268,23 +269,8 @@ def _refuse_all_massless(C: np.ndarray, K: np.ndarray, names: list[str],
                          body_of: Callable[[str], str | None]) -> None:
     """The exact path's refusal of a system in which no coordinate has mass, in floats."""
     free = [names[i] for i in range(C.shape[0]) if not np.any(C[i]) and not np.any(K[i])]
-    if free:
-        raise UnderconstrainedError(
-            body_of(free[0]), f"massless body with coordinate '{free[0]}' that neither the "
-                              "constraints nor any stiffness or damping determine: "
-                              "constrain it, or give it mass")
-    label = ", ".join(repr(n) for n in names)
-    if rank(C) == C.shape[0]:
-        raise NoDynamicsError(None, f"no coordinate has mass ({label}): with its damping this "
-                                    "is a first-order system C q' + K q = F u, with no "
-                                    "second-order part; symeom's equations M v' + C v + K q "
-                                    "need at least one coordinate with mass: give a body mass "
-                                    "(or an inerter)")
-    if np.any(K):
-        raise NoDynamicsError(None, f"no coordinate has mass ({label}) and not all are damped: "
-                                    "the system is static (K q = F u) or partly first-order, "
-                                    "with nothing to accelerate: give a body mass")
-    raise NoDynamicsError(None, "the system has no mass: nothing to accelerate")
+    refuse_all_massless(free, names, all_damped=rank(C) == C.shape[0],
+                        has_stiffness=bool(np.any(K)), body_of=body_of)
 
 
 def _massless(M: np.ndarray, M_terms: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray,
