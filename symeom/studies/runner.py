@@ -24,11 +24,14 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from .output import InterruptGuard, PartialFolder
 
-__all__ = ["StudyRun", "run_into_folder", "run_steps", "symeom_version", "write_csv"]
+__all__ = ["StudyRun", "publish_folder", "run_into_folder", "run_steps", "symeom_version",
+           "write_csv"]
+
+T = TypeVar("T")
 
 #: A progress callback: one line of text per step.
 Say = Callable[[str], None]
@@ -128,32 +131,56 @@ def run_into_folder(target: Path, study: str, first_step: str, quick: bool, prog
     StudyRun
     """
     t0 = time.perf_counter()
-    with InterruptGuard() as guard:
+
+    def fill(tmp: Path, guard: InterruptGuard) -> tuple[dict[str, Any], StudyRun]:
         def say(text: str) -> None:
             guard.check()
             if progress:
                 print(f"  {time.perf_counter() - t0:5.1f} s  {text}", flush=True)
 
+        say(f"{first_step} ({'quick' if quick else 'full'} run; writing to {target})")
+        res = compute(say)
+        write_csvs(res, tmp)
+        say("writing figures and report.html")
+        path = render(res, tmp, say)
+        seconds = time.perf_counter() - t0
+        lines = headlines(res)
+        (tmp / "README.txt").write_text(readme(res, lines), encoding="utf-8")
+        run = StudyRun(target / path.name, seconds, lines, res)
+        return {"study": study, "quick": quick, "seconds": round(seconds, 1)}, run
+
+    run = publish_folder(target, fill, marker)
+    if progress:  # the folder is in place: a late Ctrl-C no longer undoes anything
+        print(f"  {time.perf_counter() - t0:5.1f} s  done", flush=True)
+    return run
+
+
+def publish_folder(target: Path, fill: Callable[[Path, InterruptGuard], tuple[dict[str, Any], T]],
+                   marker: str) -> T:
+    """Write the folder ``target`` all at once, as every study and report does.
+
+    ``fill(folder, guard)`` writes the files into a hidden partial folder beside
+    ``target`` (:class:`~symeom.studies.output.PartialFolder`, locked) under an
+    :class:`~symeom.studies.output.InterruptGuard`, and returns the marker file's
+    leading fields and its own result; the marker ``marker`` is written with them (and
+    ``created``, ``symeom``), and the partial folder replaces ``target``.  A failure or
+    Ctrl-C discards it and leaves ``target`` as it was (a second Ctrl-C waits for the
+    clean-up).
+
+    Returns
+    -------
+    The second item of ``fill``'s result.
+    """
+    with InterruptGuard() as guard:
         partial = PartialFolder(target)  # locked; a killed run's folder is cleaned later
-        tmp = partial.path
         try:
-            say(f"{first_step} ({'quick' if quick else 'full'} run; writing to {target})")
-            res = compute(say)
-            write_csvs(res, tmp)
-            say("writing figures and report.html")
-            path = render(res, tmp, say)
-            seconds = time.perf_counter() - t0
-            lines = headlines(res)
-            (tmp / "README.txt").write_text(readme(res, lines), encoding="utf-8")
-            (tmp / marker).write_text(json.dumps({
-                "study": study, "quick": quick, "seconds": round(seconds, 1),
-                "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
+            fields, result = fill(partial.path, guard)
+            (partial.path / marker).write_text(json.dumps({
+                **fields, "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
                 "symeom": symeom_version()}, indent=1) + "\n", encoding="utf-8")
             partial.publish(guard)
         except BaseException:
             guard.deferred = True  # a second Ctrl-C must not stop the clean-up
             partial.discard()
             raise
-    if progress:  # the folder is in place: a late Ctrl-C no longer undoes anything
-        print(f"  {time.perf_counter() - t0:5.1f} s  done", flush=True)
-    return StudyRun(target / path.name, seconds, lines, res)
+    return result

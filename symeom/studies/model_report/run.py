@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -12,13 +10,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ...errors import ModelError
-from ..output import (
-    InterruptGuard,
-    OutputFolderError,
-    PartialFolder,
-    check_output_folder,
-    write_csv_rows,
-)
+from ..output import InterruptGuard, OutputFolderError, check_output_folder, write_csv_rows
+from ..runner import publish_folder
 from .compute import ModelReport, compute_report
 
 if TYPE_CHECKING:
@@ -149,28 +142,18 @@ def write_report(res: ModelReport, target: Path, label: str,
     """Write the report folder (atomic; see :mod:`symeom.studies.output`)."""
     from .page import render_page
 
-    with InterruptGuard() as guard:
-        partial = PartialFolder(target)
-        tmp = partial.path
-        try:
-            say("writing the tables, figures and report.html")
-            tables = res.tables
-            for name, (header, rows) in tables.items():
-                write_csv_rows(tmp / f"{name}.csv", header, rows)
-                guard.check()
-            page = render_page(res, tmp, label)
-            page.write(tmp / "report.html")
-            (tmp / "README.txt").write_text(_readme(res, label, tables), encoding="utf-8")
-            (tmp / MARKER).write_text(json.dumps({
-                "report": label, "quick": res.quick, "seconds": round(res.seconds, 2),
-                "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
-                "symeom": sys.modules["symeom"].__version__}, indent=1) + "\n",
-                encoding="utf-8")
-            partial.publish(guard)
-        except BaseException:
-            guard.deferred = True
-            partial.discard()
-            raise
+    def fill(tmp: Path, guard: InterruptGuard) -> tuple[dict[str, Any], None]:
+        say("writing the tables, figures and report.html")
+        tables = res.tables
+        for name, (header, rows) in tables.items():
+            write_csv_rows(tmp / f"{name}.csv", header, rows)
+            guard.check()
+        page = render_page(res, tmp, label)
+        page.write(tmp / "report.html")
+        (tmp / "README.txt").write_text(_readme(res, label, tables), encoding="utf-8")
+        return {"report": label, "quick": res.quick, "seconds": round(res.seconds, 2)}, None
+
+    publish_folder(target, fill, MARKER)
     return target / "report.html"
 
 
