@@ -117,6 +117,27 @@ def test_compound_pendulum_turns_about_its_pivot():
     assert abs(axis.pitch_m_rad) < 1e-12 and axis.out_of_phase < 1e-9
 
 
+def test_parameters_named_like_analysis_options_reach_the_model():
+    """A mass called ``t`` (the time argument of the impulse and step responses): the
+    report passes the model's values apart from the analysis options, so the mass-spring
+    block on k = 100 N/m with m = 4 kg has the root pair +-j sqrt(k/m) = +-5j 1/s, its
+    steady-state gain from force to position is 1/k and its step response ends there."""
+    from symeom import Actuator, Parameter, Sensor
+
+    mass = Parameter("t", 1.0, "kg", "the block's mass")
+    s = System("block", [mass])
+    s.add(Body("block", mass=mass.symbol, location=(0, 0, 0)))
+    s.add(RigidPoint("guide", ("block", "ground"), (0, 0, 0), forces=2, moments=3,
+                     axis=(0, 0, 1)))
+    s.add(Spring("spring", ("block", "ground"), ((0, 0, 0), (0, 0, -1)), stiffness=100))
+    s.add(Actuator("force", ("block", "ground"), ((0, 0, 0), (0, 0, -1))))
+    s.add(Sensor("z", ("block", "ground"), ((0, 0, 0), (0, 0, -1))))
+    res = symeom.report(symeom.derive(s), point={"t": 4.0}, quick=True)
+    np.testing.assert_allclose(sorted(res.modal.eigenvalues, key=np.imag), [-5j, 5j],
+                               atol=1e-12)
+    np.testing.assert_allclose(np.abs(res.gain), [[1 / 100]], rtol=1e-12)
+
+
 def test_four_bar_coupler_turns_about_the_kennedy_instant_centre():
     """Kennedy's theorem: the instant centre of the coupler (2) relative to the ground
     lies on the line of the crank (ground pivot O to joint P) and on the line of the

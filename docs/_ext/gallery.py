@@ -235,7 +235,7 @@ def model_page(name: str, images: Path) -> tuple[str, dict]:
         try:
             grid = frequency_grid(modes_at(num, point)[0], quick=True)
             panels.append(("bode", None, frequency_response(num, frequency_hz=grid,
-                                                            **point)))
+                                                            params=point)))
         except Exception as exc:  # e.g. a pole at the origin on the grid
             lines += [f"No Bode plot: {exc}", ""]
     timing["responses"] = time.perf_counter() - t0

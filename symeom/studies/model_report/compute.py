@@ -152,7 +152,7 @@ def modes_at(compiled: Any, point: dict) -> tuple[Any, int]:
     -------
     ModalTable, int
     """
-    table = modal_table(compiled, deflate=True, **point)
+    table = modal_table(compiled, deflate=True, params=point)
     return table, len(compiled.states) - len(table)
 
 
@@ -221,7 +221,7 @@ def compute_report(eqs: Equations, point: dict, sweep_parameter: str | None,
     say("modes at the reported point")
     table, zeros = modes_at(compiled, point)
     A = np.asarray(compiled.state_space(**point).A, dtype=float)
-    shapes = mode_shapes(compiled, deflate=True, **point)
+    shapes = mode_shapes(compiled, deflate=True, params=point)
 
     values = np.asarray(sweep_values, dtype=float) if sweep_parameter else np.zeros(0)
     roots = np.zeros((0, A.shape[0]), complex)
@@ -237,7 +237,7 @@ def compute_report(eqs: Equations, point: dict, sweep_parameter: str | None,
     body = None
     centres: list[list[ScrewAxis]] = []
     try:
-        body = body_mode_motions(eqs, compiled, coordinates, deflate=True, **point)
+        body = body_mode_motions(eqs, compiled, coordinates, deflate=True, params=point)
         centres = rotation_centres(body.locations, body.motions, body.length)
     except ModelError as e:
         notes["centres"] = str(e)
@@ -249,15 +249,15 @@ def compute_report(eqs: Equations, point: dict, sweep_parameter: str | None,
     imp = stp = np.zeros((len(eqs.outputs), len(eqs.inputs), 0))
     if eqs.inputs and eqs.outputs:
         f = frequency_grid(table, quick)
-        fr = frequency_response(compiled, frequency_hz=f, **point)
+        fr = frequency_response(compiled, frequency_hz=f, params=point)
         pairs = _pairs(eqs, f.size)
         try:
-            gain = np.asarray(steady_state_gain(compiled, **point))
+            gain = np.asarray(steady_state_gain(compiled, params=point))
         except (ModelError, ValueError, np.linalg.LinAlgError) as e:
             notes["gain"] = f"no steady-state gain: {e}"
         if len(eqs.inputs) == len(eqs.outputs):
             try:
-                tz = np.asarray(transmission_zeros(compiled, **point))
+                tz = np.asarray(transmission_zeros(compiled, params=point))
             except (ModelError, ValueError, np.linalg.LinAlgError) as e:
                 notes["zeros"] = f"no transmission zeros: {e}"
         else:
@@ -265,9 +265,9 @@ def compute_report(eqs: Equations, point: dict, sweep_parameter: str | None,
                               "inputs): no transmission zeros")
         span = _duration(np.asarray(table.eigenvalues))
         t = np.linspace(0.0, span, 301 if quick else 1201)
-        imp = np.asarray(impulse(compiled, t, **point).y).reshape(len(eqs.outputs),
+        imp = np.asarray(impulse(compiled, t, params=point).y).reshape(len(eqs.outputs),
                                                                   len(eqs.inputs), t.size)
-        stp = np.asarray(step(compiled, t, **point).y).reshape(len(eqs.outputs),
+        stp = np.asarray(step(compiled, t, params=point).y).reshape(len(eqs.outputs),
                                                                len(eqs.inputs), t.size)
     else:
         notes["responses"] = "the model has no inputs or no outputs: no responses"

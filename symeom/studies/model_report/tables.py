@@ -162,7 +162,7 @@ def dominant_at(r: _Report, c: Crossing) -> str:
 
     point = {**r.point, c.parameter: c.value}
     try:
-        ms = mode_shapes(r.compiled, **point)
+        ms = mode_shapes(r.compiled, params=point)
     except Exception:  # noqa: BLE001 - a name only
         return ""
     k = int(np.argmin(np.abs(ms.eigenvalues - c.root)))
