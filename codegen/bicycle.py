@@ -121,6 +121,7 @@ _DEPENDS = (('M', ('w', 'c', 'lam', 'rR', 'mR', 'IRxx', 'IRyy', 'xB', 'zB', 'mB'
 _ZERO = ('G', 'Fq', 'Cv', 'Ca', 'D')
 _SPEED_POWERS = (('M', (0,)), ('C', (1,)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', (1,)), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', ()), ('Ca', ()), ('D', ()))
 _UNUSED = ()
+_POINT_ENTRIES = (('M', (0, 1, 3, 4, 8)), ('C', (1, 3, 4)), ('K', (0, 1, 7, 8)), ('F', (1, 2)), ('R', (15, 22, 23)), ('S', (0, 4, 7, 9, 10, 14, 17, 20)), ('Cq', (0, 8)))
 _CONDITIONS = (
     ('rear frame', 'mass', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('mB',)),
     ('rear frame', 'inertia', 'inertia', None, 'InertiaError', '', ('IBxx', 'IByy', 'IBzz', 'IBxz')),
@@ -857,6 +858,187 @@ class _NumericCore:
         )
 
 
+class _PointLayout(NamedTuple):
+    """Where :meth:`_PointPath._state_space_at` keeps the matrices of one point.
+
+    One flat buffer of ``size`` floats: ``M`` (``nv x nv``) from 0, the right-hand
+    sides ``[K, C, F, G]`` (``nv x width``) from ``rhs``, the system matrix ``P``
+    (``(nx + ny) x (nx + nu)``) from ``system``, ``Ca`` (``ny x nv``) from ``ca``.
+    ``entries``: the offset of each entry of the point kernel; ``blocks``: per nonzero
+    matrix, its name and the offsets of all its entries (row-major); ``sign``: -1 on
+    the ``K, C`` columns of ``M^-1 [K, C, F]``, +1 on the ``F`` columns.
+    """
+
+    nq: int
+    nv: int
+    nu: int
+    ny: int
+    width: int
+    rhs: int
+    system: int
+    ca: int
+    size: int
+    entries: np.ndarray
+    blocks: tuple
+    sign: np.ndarray
+
+
+def _point_layout(shapes: dict, zero: frozenset, entries: tuple) -> _PointLayout:
+    """The :class:`_PointLayout` of a model's matrix ``shapes`` (``entries``: the point
+    kernel's ``_POINT_ENTRIES``, flat positions within each matrix)."""
+    nq, nv = shapes["R"][0], shapes["M"][0]
+    nu, ny = shapes["F"][1], shapes["Cq"][0]
+    nx = nq + nv
+    width = nx + nu + (nu if "G" not in zero else 0)
+    rhs = nv * nv
+    system = rhs + nv * width
+    ca = system + (nx + ny) * (nx + nu)
+    size = ca + (ny * nv if "Ca" not in zero else 0)
+    # (start, row length, first row, first column) of each matrix in the buffer
+    place = {"M": (0, nv, 0, 0), "K": (rhs, width, 0, 0), "C": (rhs, width, 0, nq),
+             "F": (rhs, width, 0, nx), "G": (rhs, width, 0, nx + nu),
+             "R": (system, nx + nu, 0, 0), "S": (system, nx + nu, 0, nq),
+             "Fq": (system, nx + nu, 0, nx), "Cq": (system, nx + nu, nx, 0),
+             "Cv": (system, nx + nu, nx, nq), "D": (system, nx + nu, nx, nx),
+             "Ca": (ca, nv, 0, 0)}
+
+    def offsets(name: str, flat: Any) -> list[int]:
+        start, row, first_row, first_col = place[name]
+        cols = shapes[name][1]
+        return [start + (first_row + k // cols) * row + first_col + k % cols for k in flat]
+
+    placed = [i for name, flat in entries for i in offsets(name, flat)]
+    blocks = tuple((name, np.array(offsets(name, range(r * c)), dtype=np.intp))
+                   for name, (r, c) in shapes.items() if name not in zero and r * c)
+    sign = np.concatenate([-np.ones(nx), np.ones(nu)])
+    return _PointLayout(nq, nv, nu, ny, width, rhs, system, ca, size,
+                        np.array(placed, dtype=np.intp), blocks, sign)
+
+
+def _point_default(default: Any) -> float | None:
+    """A parameter's default as a finite float, or None (none, or the general path's to
+    judge)."""
+    try:
+        value = float(default)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return value if math.isfinite(value) else None
+
+
+class _PointPath:
+    """The single-point evaluation of :class:`NumericModel` (see the module docstring)."""
+
+    # set by NumericModel.__init__
+    _index: dict[str, int]
+    _unused: frozenset
+    _point_defaults: list[float | None]
+    _point_kernel: Any
+    _layout: _PointLayout
+    _kernel: Any
+    _conditions: tuple
+    _condition_kernel: Any
+    _depends: dict[str, tuple[str, ...]]
+    _rows: list[int] | None
+    _cols: list[int] | None
+
+    def _point_values(self, params: dict[str, Any]) -> list[float] | None:
+        """The values in kernel order as floats when every given value is a plain finite
+        Python number (or NumPy float) of a parameter and the others have defaults;
+        else None."""
+        values = list(self._point_defaults)
+        index = self._index
+        for name, given in params.items():
+            kind = type(given)
+            if kind is not float and kind is not int and not isinstance(given, float):
+                return None  # arrays, strings, bools, complex: the general path
+            try:
+                number = float(given)
+            except OverflowError:
+                return None
+            if not math.isfinite(number):
+                return None
+            i = index.get(name)
+            if i is None:
+                if name in self._unused:
+                    continue
+                return None
+            values[i] = number
+        return None if None in values else values  # type: ignore[return-value]
+
+    def _state_space_at(self, values: list[float]) -> Any:
+        """``StateSpaceMatrices`` at one point of float ``values``, or None where the
+        general path must decide (see the module docstring)."""
+        layout = self._layout
+        try:
+            with np.errstate(all="ignore"):
+                if self._conditions and self._condition_kernel is not None and not _all_hold(
+                        self._conditions, self._condition_kernel(*values)):
+                    return None
+                buf = np.zeros(layout.size)
+                if self._point_kernel is not None:
+                    buf[layout.entries] = self._point_kernel(*values)
+                else:
+                    for (_, at), m in zip(layout.blocks, self._point_arrays(values),
+                                          strict=True):
+                        buf[at] = np.ravel(m)
+                return self._solve_point(buf, layout)
+        except (ArithmeticError, TypeError, ValueError):  # LinAlgError is a ValueError
+            return None
+
+    def _point_arrays(self, values: list[float]) -> list[np.ndarray]:
+        """The nonzero matrices of ``_kernel`` at one point, in the layout's order."""
+        mats = dict(zip(Matrices._fields, self._kernel(*values), strict=True))
+        return [mats[name] for name, _ in self._layout.blocks]
+
+    def _solve_point(self, buf: np.ndarray, layout: _PointLayout) -> Any:
+        nq, nv, nu, ny, width = layout.nq, layout.nv, layout.nu, layout.ny, layout.width
+        nx = nq + nv
+        P = buf[layout.system : layout.ca].reshape(nx + ny, nx + nu)
+        if nv:
+            M = buf[: layout.rhs].reshape(nv, nv)
+            rhs = buf[layout.rhs : layout.system].reshape(nv, width)
+            M_inv = self._constant_mass_inverse(M)
+            if M_inv is not None:
+                X = M_inv @ rhs
+            else:
+                if not (M == M.T).all() and not _positive_definite(M):
+                    return None
+                np.linalg.cholesky(M)  # raises unless positive definite
+                X = np.linalg.solve(M, rhs)
+            # the speed rows of [A, B]: -M^-1 K, -M^-1 C, M^-1 F
+            np.multiply(X[:, : nx + nu], layout.sign, out=P[nq:nx])
+            if layout.ca < layout.size:  # y += Ca v': [Cq, Cv, D] += Ca [-MK, -MC, MF]
+                Ca = buf[layout.ca :].reshape(ny, nv)
+                P[nx:] += Ca @ P[nq:nx]
+            if width > nx + nu:  # x = [q, v - M^-1 G u]: [B; D] += [S; -MC; Cv] M^-1 G
+                P[:, nx:] += P[:, nq:nx] @ X[:, nx + nu :]
+        if self._rows is not None or self._cols is not None:
+            rows = list(range(nx)) + [nx + i for i in (self._rows if self._rows is not None
+                                                       else range(ny))]
+            cols = list(range(nx)) + [nx + j for j in (self._cols if self._cols is not None
+                                                       else range(nu))]
+            P = P[np.ix_(rows, cols)]
+        # every matrix reaches P, so a non-finite entry shows in its sum (which may also
+        # overflow for finite entries: the general path decides)
+        if not math.isfinite(P.sum()):
+            return None
+        return StateSpaceMatrices(P[:nx, :nx], P[:nx, nx:], P[nx:, :nx], P[nx:, nx:])
+
+    def _constant_mass_inverse(self, M: np.ndarray) -> np.ndarray | None:
+        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
+
+        None when M depends on parameters (or is not symmetric positive definite).
+        """
+        if self._depends.get("M"):
+            return None
+        M_inv = self.__dict__.get("_mass_inverse")
+        if M_inv is None:
+            if not (np.isfinite(M).all() and _positive_definite(M)):
+                return None
+            M_inv = self._mass_inverse = np.linalg.inv(M)
+        return M_inv
+
+
 class ModelSpec(NamedTuple):
     """What a :class:`NumericModel` is built from (the names of a generated module).
 
@@ -867,7 +1049,10 @@ class ModelSpec(NamedTuple):
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
     ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
     kind, bounds, error, requirement, parameter names)`` of what the items require of
-    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound;
+    ``point_kernel(*floats)``, the nonzero entries of all matrices at one point, placed
+    by ``point_entries``, rows ``(matrix, flat positions)`` (optional: without it a
+    point is read from ``kernel``).
     """
 
     name: str
@@ -885,6 +1070,8 @@ class ModelSpec(NamedTuple):
     unused: tuple = ()
     conditions: tuple = ()
     condition_kernel: Callable[..., tuple] | None = None
+    point_kernel: Callable[..., tuple] | None = None
+    point_entries: tuple = ()
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
@@ -892,10 +1079,11 @@ class ModelSpec(NamedTuple):
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
                    ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
-                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"),
+                   ns.get("_point_kernel"), ns.get("_POINT_ENTRIES", ()))
 
 
-class NumericModel(_NumericCore):
+class NumericModel(_PointPath, _NumericCore):
     """Fast numeric evaluation of one linear model.
 
     The model is ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
@@ -944,25 +1132,29 @@ class NumericModel(_NumericCore):
     chunk_entries = 2**20
 
     def __init__(self, spec: ModelSpec):
-        (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
-        self._conditions = tuple(conditions)
-        self._condition_kernel = condition_kernel
-        self.name = name
-        self.parameter_table = tuple(tuple(p) for p in parameters)
+        self.name = spec.name
+        self.parameter_table = tuple(tuple(p) for p in spec.parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
         self._index = {n: i for i, n in enumerate(self.parameter_names)}
-        self.unused_names = tuple(n for n in unused if n not in self._index)
-        self.states = list(states)
-        self.inputs = list(inputs)
-        self.outputs = list(outputs)
-        self.shapes = dict(shapes)
-        self._depends = dict(depends)
-        self._zero = frozenset(zero)
-        self._kernel = kernel
-        self.speed = speed if speed_kernel is not None else None
-        self._speed_powers = dict(speed_powers or {}) if speed_kernel is not None else None
-        self._speed_kernel = speed_kernel
+        self.unused_names = tuple(n for n in spec.unused if n not in self._index)
+        self._unused = frozenset(self.unused_names)
+        self.states = list(spec.states)
+        self.inputs = list(spec.inputs)
+        self.outputs = list(spec.outputs)
+        self.shapes = dict(spec.shapes)
+        self._depends = dict(spec.depends)
+        self._zero = frozenset(spec.zero)
+        self._kernel = spec.kernel
+        self._conditions = tuple(spec.conditions)
+        self._condition_kernel = spec.condition_kernel
+        has_speed = spec.speed_kernel is not None
+        self.speed = spec.speed if has_speed else None
+        self._speed_powers = dict(spec.speed_powers or {}) if has_speed else None
+        self._speed_kernel = spec.speed_kernel
+        # the single-point path (symeom.numeric._point): what does not depend on the values
+        self._point_kernel = spec.point_kernel if spec.point_entries else None
+        self._point_defaults = [_point_default(p[1]) for p in self.parameter_table]
+        self._layout = _point_layout(self.shapes, self._zero, spec.point_entries)
         self._rows = None  # output rows of a subsystem (None: all)
         self._cols = None  # input columns of a subsystem (None: all)
 
@@ -1065,73 +1257,15 @@ class NumericModel(_NumericCore):
             matrix fails too; use :meth:`subsystem` for a part of the outputs.
         """
         self._keywords_only(args, "state_space")
-        values, batch = self._values(params)
-        if not batch:
-            point = self._state_space_point(values)
+        floats = self._point_values(params)
+        if floats is not None:
+            point = self._state_space_at(floats)
             if point is not None:
                 return point
+        values, batch = self._values(params)
         mats, mask, problems = self._checked(values, batch, Matrices._fields)
         ss = self._state_space(mats, values)
         return StateSpaceMatrices(*self._finish(ss, batch, mask, problems))
-
-    def _state_space_point(self, values: list[np.ndarray]) -> StateSpaceMatrices | None:
-        """A, B, C, D at a single point with plain 2-D arrays (no batch machinery).
-
-        None where a result is not finite or M is not symmetric positive definite: the
-        general path then names the problem.
-        """
-        self._condition_problems(values, ())  # a violated condition raises here
-        with np.errstate(all="ignore"):
-            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
-            M = mats.M
-            nv = M.shape[0]
-            M_inv = self._constant_mass_inverse(M) if nv else None
-            if nv and M_inv is None and not _positive_definite(M):
-                return None
-            has_g = "G" not in self._zero
-            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
-                                [mats.K, mats.C, mats.F])
-            X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            # _assemble's blocks, written in place (a point needs no broadcasting)
-            nq, nu = mats.R.shape[1], mats.F.shape[1]
-            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
-            A = np.empty((nq + nv, nq + nv))
-            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
-            np.negative(MK, out=A[nq:, :nq])
-            np.negative(MC, out=A[nq:, nq:])
-            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
-            if "Ca" not in self._zero:
-                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
-            B = np.zeros((nq + nv, nu))
-            if has_g:
-                MG = X[:, nq + nv + nu :]
-                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
-                D = D + Cv @ MG
-            else:
-                B[nq:] = MF
-            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
-                B[:nq] += mats.Fq
-            C = np.empty((Cq.shape[0], nq + nv))
-            C[:, :nq], C[:, nq:] = Cq, Cv
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
-            # sum (which may also overflow for finite entries: the general path decides)
-            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
-                return None
-            return StateSpaceMatrices(A, B, C, D)
-
-    def _constant_mass_inverse(self, M: np.ndarray) -> np.ndarray | None:
-        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
-
-        None when M depends on parameters (or is not symmetric positive definite).
-        """
-        if self._depends.get("M"):
-            return None
-        M_inv = self.__dict__.get("_mass_inverse")
-        if M_inv is None:
-            if not (np.isfinite(M).all() and _positive_definite(M)):
-                return None
-            M_inv = self._mass_inverse = np.linalg.inv(M)
-        return M_inv
 
     def subsystem(self, inputs: Iterable[int] | None = None,
                   outputs: Iterable[int] | None = None) -> NumericModel:
@@ -1425,6 +1559,152 @@ def _kernel(v, g, w, c, lam, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, I
     _Ca = np.zeros((2, 3))
     _D = np.zeros((2, 2))
     return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
+
+
+def _point_kernel(v, g, w, c, lam, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH, mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy):
+    """The nonzero entries of all matrices at one point (floats), as in _POINT_ENTRIES."""
+    _x0 = rF**2
+    _x1 = _x0*mF
+    _x2 = mH*zH**2
+    _x3 = rR**2
+    _x4 = _x3*mR
+    _x5 = np.sin(lam)
+    _x6 = _x5**2
+    _x7 = _x6*w
+    _x8 = np.cos(lam)
+    _x9 = _x8**2
+    _x10 = _x9*w
+    _x11 = 1/(_x10 + _x7)
+    _x12 = _x8*c
+    _x13 = _x5*w
+    _x14 = IHxz*_x12
+    _x15 = _x8*w
+    _x16 = mH*zH
+    _x17 = _x12*_x16
+    _x18 = _x1*_x13
+    _x19 = w**2
+    _x20 = _x19*_x8
+    _x21 = _x16*_x20
+    _x22 = mB*zB
+    _x23 = _x12*xB
+    _x24 = _x17*xH
+    _x25 = _x15*xH
+    _x26 = _x11*(IBxz*_x12 + IFxx*_x13 + IHxx*_x13 + IHxz*_x15 + _x13*_x2 + _x14 - _x16*_x25 + _x17*w + _x18 + _x21 - _x22*_x23 - _x24)
+    _x27 = _x19*_x5**4
+    _x28 = _x19*_x8**4
+    _x29 = _x19*_x6
+    _x30 = 2*_x29*_x9
+    _x31 = 1/(_x27 + _x28 + _x30)
+    _x32 = c**2
+    _x33 = _x32*_x9
+    _x34 = IFxx*_x19
+    _x35 = _x19*_x9
+    _x36 = _x9*mH
+    _x37 = 2*c
+    _x38 = _x10*_x37
+    _x39 = 2*_x13
+    _x40 = 2*_x5
+    _x41 = w**3
+    _x42 = _x36*_x41
+    _x43 = 2*xH
+    _x44 = _x41*_x8
+    _x45 = mB*xB**2
+    _x46 = _x33*mH
+    _x47 = xH**2
+    _x48 = _x1*_x29
+    _x49 = _x47*mH
+    _x50 = _x35*mH
+    _x51 = c*xH
+    _x52 = _x32*mH
+    _x53 = _x19*_x40
+    _x54 = _x0*_x3
+    _x55 = rF*rR
+    _x56 = 1/(_x10*_x55 + _x55*_x7)
+    _x57 = _x8*v
+    _x58 = _x55*_x57
+    _x59 = _x12*v
+    _x60 = _x1*rR
+    _x61 = _x4*rF
+    _x62 = _x17*v
+    _x63 = _x16*xH
+    _x64 = IFyy*rR
+    _x65 = _x64*v
+    _x66 = IRyy*rF
+    _x67 = _x12*_x65 + _x15*_x65 + _x59*_x66
+    _x68 = c*v
+    _x69 = _x68*_x9
+    _x70 = _x10*v
+    _x71 = _x13*_x57
+    _x72 = mF*rF
+    _x73 = mB*xB
+    _x74 = v*xH
+    _x75 = _x19*_x5
+    _x76 = _x16*g
+    _x77 = _x72*g
+    _x78 = g*rR
+    _x79 = v**2
+    _x80 = _x79*_x8
+    _x81 = _x55*_x80
+    _x82 = _x8**3*rF
+    _x83 = _x78*mH
+    _x84 = _x82*_x83
+    _x85 = _x84*w
+    _x86 = _x73*_x82
+    _x87 = _x12*_x83
+    _x88 = _x29*rF
+    _x89 = _x8*_x83
+    _x90 = _x23*mB
+    _x91 = rF*xH
+    _x92 = _x90*g
+    _x93 = g*mH
+    _x94 = _x12*_x93
+    _x95 = _x13*_x80
+    _x96 = _x93*rF
+    _x97 = _x5*_x96
+    _x98 = _x79*rF
+    _x99 = _x98*c
+    _x100 = _x10*mH
+    _x101 = _x32*_x96
+    _x102 = _x94*rF
+    _x103 = _x32*g
+    _x104 = _x103*_x5
+    _x105 = _x73*rF
+    _x106 = _x32*xH
+    _x107 = _x82*_x93
+    _x108 = _x107*_x13
+    _x109 = _x5**3
+    _x110 = _x109*_x8
+    _x111 = _x11*_x57
+    _x112 = _x11*_x12
+    return (
+        IBxx + IFxx + IHxx + IRxx + _x1 + _x2 + _x4 + mB*zB**2,
+        _x26,
+        _x26,
+        _x31*(IBzz*_x33 + IFxx*_x33 + IFxx*_x38 + IHxx*_x29 + IHxz*_x20*_x40 + IHzz*_x33 + IHzz*_x35 + IHzz*_x38 + IRxx*_x33 - _x10*_x43*_x52 + _x14*_x39 + _x16*_x40*_x44 + _x17*_x53 + _x19*_x46 + _x2*_x29 - _x21*_x43*_x5 - _x24*_x39 + _x33*_x45 + _x34*_x6 + _x34*_x9 + _x35*_x49 + _x36*w**4 + _x37*_x42 + _x38*_x49 - _x42*_x43 + _x46*_x47 + _x48 - 4*_x50*_x51),
+        (IFyy*_x3 + IRyy*_x0 + _x0*_x4 + _x1*_x3 + _x54*mB + _x54*mH)/_x0,
+        _x56*(IBxz*_x58 + IHxz*_x58 + _x15*_x60*v - _x22*_x55*_x59 - _x22*_x58*xB - _x55*_x62 - _x58*_x63 + _x59*_x60 + _x59*_x61 + _x67),
+        -_x56*_x67,
+        _x31*(IBzz*_x69 + IFxx*_x69 + IFxx*_x70 + IHxz*_x71 + IHzz*_x69 + IHzz*_x70 + IRxx*_x69 + _x13*_x59*_x72 - _x13*_x62 + _x33*_x73*v + _x36*_x47*_x68 + _x45*_x69 + _x46*_x74 + _x49*_x70 - _x50*_x68 - _x50*_x74 - _x52*_x70 + _x57*_x72*_x75 - _x63*_x71),
+        _x22*g + _x76 - _x77 - _x78*mR,
+        _x56*(_x13*_x55*_x76 - _x16*_x81 - _x18*_x78 + _x19*_x84 - _x22*_x81 - _x51*_x84 - _x6*_x78*_x90*rF - _x6*_x87*_x91 + _x60*_x80 + _x61*_x80 + _x64*_x80 + _x66*_x80 + _x7*_x87*rF - _x7*_x89*_x91 - _x78*_x86*c + _x85*c - _x85*xH + _x88*_x89),
+        _x11*(-_x13*_x77 + _x19*_x8*g*mH - _x25*_x93 + _x5*g*mH*w*zH + _x8*c*g*mH*w - _x92 - _x94*xH),
+        (IFyy*_x95 + _x100*_x98*xH - _x100*_x99 - _x101*_x109*_x15 + _x101*_x110*xH + _x101*_x13*_x8 - _x102*_x109*_x19 - _x102*_x13*_x43 + _x102*_x53 + _x103*_x105*_x110 - _x104*_x105*_x8 + _x104*_x86 + _x106*_x107*_x5 - _x106*_x8*_x97 - _x107*_x75*c - _x108*_x32 + _x108*_x51 + _x109*_x91*_x94*w - _x13*_x92*rF - _x16*_x95*rF + _x18*_x80 - _x20*_x5*_x91*_x93 + _x36*_x51*_x98 + _x44*_x97 - _x48*g - _x50*_x98 + _x73*_x9*_x99 + _x76*_x88)/(_x27*rF + _x28*rF + _x30*rF),
+        1,
+        1,
+        -_x111,
+        -_x111*xB,
+        v,
+        1,
+        1,
+        -_x112,
+        zB,
+        -_x112*xB,
+        rR,
+        1,
+        rR/rF,
+        1,
+        1,
+    )
 
 
 def _speed_kernel(g, w, c, lam, rR, mR, IRxx, IRyy, xB, zB, mB, IBxx, IByy, IBzz, IBxz, xH, zH, mH, IHxx, IHyy, IHzz, IHxz, rF, mF, IFxx, IFyy):

@@ -114,6 +114,7 @@ _DEPENDS = (('M', ('a', 'b', 'm', 'I', 'muf', 'mur', 'mbc', 'hoff', 'voff_f', 'v
 _ZERO = ('G', 'R', 'Fq', 'Ca', 'D')
 _SPEED_POWERS = (('M', (0,)), ('C', (0, 1)), ('K', (0, 2)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', (-1,)), ('Ca', ()), ('D', ()))
 _UNUSED = ()
+_POINT_ENTRIES = (('M', (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 13, 15)), ('C', (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 13, 15)), ('K', (0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 13, 15)), ('F', (4, 7)), ('S', (0, 5, 10, 15)), ('Cq', (0, 5, 8, 9, 10, 13, 16, 17, 19, 21)), ('Cv', (12, 13, 20, 21)))
 _CONDITIONS = (
     ('chassis', 'mass', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('m',)),
     ('chassis', 'moment of inertia Iyy', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('I',)),
@@ -855,6 +856,187 @@ class _NumericCore:
         )
 
 
+class _PointLayout(NamedTuple):
+    """Where :meth:`_PointPath._state_space_at` keeps the matrices of one point.
+
+    One flat buffer of ``size`` floats: ``M`` (``nv x nv``) from 0, the right-hand
+    sides ``[K, C, F, G]`` (``nv x width``) from ``rhs``, the system matrix ``P``
+    (``(nx + ny) x (nx + nu)``) from ``system``, ``Ca`` (``ny x nv``) from ``ca``.
+    ``entries``: the offset of each entry of the point kernel; ``blocks``: per nonzero
+    matrix, its name and the offsets of all its entries (row-major); ``sign``: -1 on
+    the ``K, C`` columns of ``M^-1 [K, C, F]``, +1 on the ``F`` columns.
+    """
+
+    nq: int
+    nv: int
+    nu: int
+    ny: int
+    width: int
+    rhs: int
+    system: int
+    ca: int
+    size: int
+    entries: np.ndarray
+    blocks: tuple
+    sign: np.ndarray
+
+
+def _point_layout(shapes: dict, zero: frozenset, entries: tuple) -> _PointLayout:
+    """The :class:`_PointLayout` of a model's matrix ``shapes`` (``entries``: the point
+    kernel's ``_POINT_ENTRIES``, flat positions within each matrix)."""
+    nq, nv = shapes["R"][0], shapes["M"][0]
+    nu, ny = shapes["F"][1], shapes["Cq"][0]
+    nx = nq + nv
+    width = nx + nu + (nu if "G" not in zero else 0)
+    rhs = nv * nv
+    system = rhs + nv * width
+    ca = system + (nx + ny) * (nx + nu)
+    size = ca + (ny * nv if "Ca" not in zero else 0)
+    # (start, row length, first row, first column) of each matrix in the buffer
+    place = {"M": (0, nv, 0, 0), "K": (rhs, width, 0, 0), "C": (rhs, width, 0, nq),
+             "F": (rhs, width, 0, nx), "G": (rhs, width, 0, nx + nu),
+             "R": (system, nx + nu, 0, 0), "S": (system, nx + nu, 0, nq),
+             "Fq": (system, nx + nu, 0, nx), "Cq": (system, nx + nu, nx, 0),
+             "Cv": (system, nx + nu, nx, nq), "D": (system, nx + nu, nx, nx),
+             "Ca": (ca, nv, 0, 0)}
+
+    def offsets(name: str, flat: Any) -> list[int]:
+        start, row, first_row, first_col = place[name]
+        cols = shapes[name][1]
+        return [start + (first_row + k // cols) * row + first_col + k % cols for k in flat]
+
+    placed = [i for name, flat in entries for i in offsets(name, flat)]
+    blocks = tuple((name, np.array(offsets(name, range(r * c)), dtype=np.intp))
+                   for name, (r, c) in shapes.items() if name not in zero and r * c)
+    sign = np.concatenate([-np.ones(nx), np.ones(nu)])
+    return _PointLayout(nq, nv, nu, ny, width, rhs, system, ca, size,
+                        np.array(placed, dtype=np.intp), blocks, sign)
+
+
+def _point_default(default: Any) -> float | None:
+    """A parameter's default as a finite float, or None (none, or the general path's to
+    judge)."""
+    try:
+        value = float(default)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return value if math.isfinite(value) else None
+
+
+class _PointPath:
+    """The single-point evaluation of :class:`NumericModel` (see the module docstring)."""
+
+    # set by NumericModel.__init__
+    _index: dict[str, int]
+    _unused: frozenset
+    _point_defaults: list[float | None]
+    _point_kernel: Any
+    _layout: _PointLayout
+    _kernel: Any
+    _conditions: tuple
+    _condition_kernel: Any
+    _depends: dict[str, tuple[str, ...]]
+    _rows: list[int] | None
+    _cols: list[int] | None
+
+    def _point_values(self, params: dict[str, Any]) -> list[float] | None:
+        """The values in kernel order as floats when every given value is a plain finite
+        Python number (or NumPy float) of a parameter and the others have defaults;
+        else None."""
+        values = list(self._point_defaults)
+        index = self._index
+        for name, given in params.items():
+            kind = type(given)
+            if kind is not float and kind is not int and not isinstance(given, float):
+                return None  # arrays, strings, bools, complex: the general path
+            try:
+                number = float(given)
+            except OverflowError:
+                return None
+            if not math.isfinite(number):
+                return None
+            i = index.get(name)
+            if i is None:
+                if name in self._unused:
+                    continue
+                return None
+            values[i] = number
+        return None if None in values else values  # type: ignore[return-value]
+
+    def _state_space_at(self, values: list[float]) -> Any:
+        """``StateSpaceMatrices`` at one point of float ``values``, or None where the
+        general path must decide (see the module docstring)."""
+        layout = self._layout
+        try:
+            with np.errstate(all="ignore"):
+                if self._conditions and self._condition_kernel is not None and not _all_hold(
+                        self._conditions, self._condition_kernel(*values)):
+                    return None
+                buf = np.zeros(layout.size)
+                if self._point_kernel is not None:
+                    buf[layout.entries] = self._point_kernel(*values)
+                else:
+                    for (_, at), m in zip(layout.blocks, self._point_arrays(values),
+                                          strict=True):
+                        buf[at] = np.ravel(m)
+                return self._solve_point(buf, layout)
+        except (ArithmeticError, TypeError, ValueError):  # LinAlgError is a ValueError
+            return None
+
+    def _point_arrays(self, values: list[float]) -> list[np.ndarray]:
+        """The nonzero matrices of ``_kernel`` at one point, in the layout's order."""
+        mats = dict(zip(Matrices._fields, self._kernel(*values), strict=True))
+        return [mats[name] for name, _ in self._layout.blocks]
+
+    def _solve_point(self, buf: np.ndarray, layout: _PointLayout) -> Any:
+        nq, nv, nu, ny, width = layout.nq, layout.nv, layout.nu, layout.ny, layout.width
+        nx = nq + nv
+        P = buf[layout.system : layout.ca].reshape(nx + ny, nx + nu)
+        if nv:
+            M = buf[: layout.rhs].reshape(nv, nv)
+            rhs = buf[layout.rhs : layout.system].reshape(nv, width)
+            M_inv = self._constant_mass_inverse(M)
+            if M_inv is not None:
+                X = M_inv @ rhs
+            else:
+                if not (M == M.T).all() and not _positive_definite(M):
+                    return None
+                np.linalg.cholesky(M)  # raises unless positive definite
+                X = np.linalg.solve(M, rhs)
+            # the speed rows of [A, B]: -M^-1 K, -M^-1 C, M^-1 F
+            np.multiply(X[:, : nx + nu], layout.sign, out=P[nq:nx])
+            if layout.ca < layout.size:  # y += Ca v': [Cq, Cv, D] += Ca [-MK, -MC, MF]
+                Ca = buf[layout.ca :].reshape(ny, nv)
+                P[nx:] += Ca @ P[nq:nx]
+            if width > nx + nu:  # x = [q, v - M^-1 G u]: [B; D] += [S; -MC; Cv] M^-1 G
+                P[:, nx:] += P[:, nq:nx] @ X[:, nx + nu :]
+        if self._rows is not None or self._cols is not None:
+            rows = list(range(nx)) + [nx + i for i in (self._rows if self._rows is not None
+                                                       else range(ny))]
+            cols = list(range(nx)) + [nx + j for j in (self._cols if self._cols is not None
+                                                       else range(nu))]
+            P = P[np.ix_(rows, cols)]
+        # every matrix reaches P, so a non-finite entry shows in its sum (which may also
+        # overflow for finite entries: the general path decides)
+        if not math.isfinite(P.sum()):
+            return None
+        return StateSpaceMatrices(P[:nx, :nx], P[:nx, nx:], P[nx:, :nx], P[nx:, nx:])
+
+    def _constant_mass_inverse(self, M: np.ndarray) -> np.ndarray | None:
+        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
+
+        None when M depends on parameters (or is not symmetric positive definite).
+        """
+        if self._depends.get("M"):
+            return None
+        M_inv = self.__dict__.get("_mass_inverse")
+        if M_inv is None:
+            if not (np.isfinite(M).all() and _positive_definite(M)):
+                return None
+            M_inv = self._mass_inverse = np.linalg.inv(M)
+        return M_inv
+
+
 class ModelSpec(NamedTuple):
     """What a :class:`NumericModel` is built from (the names of a generated module).
 
@@ -865,7 +1047,10 @@ class ModelSpec(NamedTuple):
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
     ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
     kind, bounds, error, requirement, parameter names)`` of what the items require of
-    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound;
+    ``point_kernel(*floats)``, the nonzero entries of all matrices at one point, placed
+    by ``point_entries``, rows ``(matrix, flat positions)`` (optional: without it a
+    point is read from ``kernel``).
     """
 
     name: str
@@ -883,6 +1068,8 @@ class ModelSpec(NamedTuple):
     unused: tuple = ()
     conditions: tuple = ()
     condition_kernel: Callable[..., tuple] | None = None
+    point_kernel: Callable[..., tuple] | None = None
+    point_entries: tuple = ()
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
@@ -890,10 +1077,11 @@ class ModelSpec(NamedTuple):
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
                    ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
-                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"),
+                   ns.get("_point_kernel"), ns.get("_POINT_ENTRIES", ()))
 
 
-class NumericModel(_NumericCore):
+class NumericModel(_PointPath, _NumericCore):
     """Fast numeric evaluation of one linear model.
 
     The model is ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
@@ -942,25 +1130,29 @@ class NumericModel(_NumericCore):
     chunk_entries = 2**20
 
     def __init__(self, spec: ModelSpec):
-        (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
-        self._conditions = tuple(conditions)
-        self._condition_kernel = condition_kernel
-        self.name = name
-        self.parameter_table = tuple(tuple(p) for p in parameters)
+        self.name = spec.name
+        self.parameter_table = tuple(tuple(p) for p in spec.parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
         self._index = {n: i for i, n in enumerate(self.parameter_names)}
-        self.unused_names = tuple(n for n in unused if n not in self._index)
-        self.states = list(states)
-        self.inputs = list(inputs)
-        self.outputs = list(outputs)
-        self.shapes = dict(shapes)
-        self._depends = dict(depends)
-        self._zero = frozenset(zero)
-        self._kernel = kernel
-        self.speed = speed if speed_kernel is not None else None
-        self._speed_powers = dict(speed_powers or {}) if speed_kernel is not None else None
-        self._speed_kernel = speed_kernel
+        self.unused_names = tuple(n for n in spec.unused if n not in self._index)
+        self._unused = frozenset(self.unused_names)
+        self.states = list(spec.states)
+        self.inputs = list(spec.inputs)
+        self.outputs = list(spec.outputs)
+        self.shapes = dict(spec.shapes)
+        self._depends = dict(spec.depends)
+        self._zero = frozenset(spec.zero)
+        self._kernel = spec.kernel
+        self._conditions = tuple(spec.conditions)
+        self._condition_kernel = spec.condition_kernel
+        has_speed = spec.speed_kernel is not None
+        self.speed = spec.speed if has_speed else None
+        self._speed_powers = dict(spec.speed_powers or {}) if has_speed else None
+        self._speed_kernel = spec.speed_kernel
+        # the single-point path (symeom.numeric._point): what does not depend on the values
+        self._point_kernel = spec.point_kernel if spec.point_entries else None
+        self._point_defaults = [_point_default(p[1]) for p in self.parameter_table]
+        self._layout = _point_layout(self.shapes, self._zero, spec.point_entries)
         self._rows = None  # output rows of a subsystem (None: all)
         self._cols = None  # input columns of a subsystem (None: all)
 
@@ -1063,73 +1255,15 @@ class NumericModel(_NumericCore):
             matrix fails too; use :meth:`subsystem` for a part of the outputs.
         """
         self._keywords_only(args, "state_space")
-        values, batch = self._values(params)
-        if not batch:
-            point = self._state_space_point(values)
+        floats = self._point_values(params)
+        if floats is not None:
+            point = self._state_space_at(floats)
             if point is not None:
                 return point
+        values, batch = self._values(params)
         mats, mask, problems = self._checked(values, batch, Matrices._fields)
         ss = self._state_space(mats, values)
         return StateSpaceMatrices(*self._finish(ss, batch, mask, problems))
-
-    def _state_space_point(self, values: list[np.ndarray]) -> StateSpaceMatrices | None:
-        """A, B, C, D at a single point with plain 2-D arrays (no batch machinery).
-
-        None where a result is not finite or M is not symmetric positive definite: the
-        general path then names the problem.
-        """
-        self._condition_problems(values, ())  # a violated condition raises here
-        with np.errstate(all="ignore"):
-            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
-            M = mats.M
-            nv = M.shape[0]
-            M_inv = self._constant_mass_inverse(M) if nv else None
-            if nv and M_inv is None and not _positive_definite(M):
-                return None
-            has_g = "G" not in self._zero
-            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
-                                [mats.K, mats.C, mats.F])
-            X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            # _assemble's blocks, written in place (a point needs no broadcasting)
-            nq, nu = mats.R.shape[1], mats.F.shape[1]
-            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
-            A = np.empty((nq + nv, nq + nv))
-            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
-            np.negative(MK, out=A[nq:, :nq])
-            np.negative(MC, out=A[nq:, nq:])
-            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
-            if "Ca" not in self._zero:
-                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
-            B = np.zeros((nq + nv, nu))
-            if has_g:
-                MG = X[:, nq + nv + nu :]
-                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
-                D = D + Cv @ MG
-            else:
-                B[nq:] = MF
-            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
-                B[:nq] += mats.Fq
-            C = np.empty((Cq.shape[0], nq + nv))
-            C[:, :nq], C[:, nq:] = Cq, Cv
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
-            # sum (which may also overflow for finite entries: the general path decides)
-            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
-                return None
-            return StateSpaceMatrices(A, B, C, D)
-
-    def _constant_mass_inverse(self, M: np.ndarray) -> np.ndarray | None:
-        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
-
-        None when M depends on parameters (or is not symmetric positive definite).
-        """
-        if self._depends.get("M"):
-            return None
-        M_inv = self.__dict__.get("_mass_inverse")
-        if M_inv is None:
-            if not (np.isfinite(M).all() and _positive_definite(M)):
-                return None
-            M_inv = self._mass_inverse = np.linalg.inv(M)
-        return M_inv
 
     def subsystem(self, inputs: Iterable[int] | None = None,
                   outputs: Iterable[int] | None = None) -> NumericModel:
@@ -1540,6 +1674,269 @@ def _kernel(u, a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g, mbc, hoff, voff_f, v
     _Ca = np.zeros((6, 4))
     _D = np.zeros((6, 2))
     return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
+
+
+def _point_kernel(u, a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g, mbc, hoff, voff_f, voff_r, mw, Iw, span, chord, alpha0, rho):
+    """The nonzero entries of all matrices at one point (floats), as in _POINT_ENTRIES."""
+    _x0 = hoff**2
+    _x1 = 1/_x0
+    _x2 = 529*Iw
+    _x3 = 11500*Iw
+    _x4 = voff_f**2
+    _x5 = 125000*Iw
+    _x6 = voff_r**2
+    _x7 = 2500*_x0
+    _x8 = _x7*mbc
+    _x9 = _x7*mw
+    _x10 = _x2*b
+    _x11 = _x0*mw
+    _x12 = Iw*hoff
+    _x13 = 250000*Iw
+    _x14 = _x13*_x6
+    _x15 = _x14*b
+    _x16 = 25000*_x12
+    _x17 = _x16*voff_r
+    _x18 = 23000*Iw
+    _x19 = _x18*voff_r
+    _x20 = _x19*b
+    _x21 = _x18*voff_f
+    _x22 = _x13*_x4
+    _x23 = -_x16*voff_f + _x2*a - _x21*a + _x22*a
+    _x24 = (1/2500)*_x1
+    _x25 = _x24*(2500*_x0*b*mbc + 2500*_x0*b*mw + _x10 - 250*_x11 - 2300*_x12 + _x15 + _x17 - _x20 - _x23 - _x8*a - _x9*a)
+    _x26 = _x2 - _x21 + _x22
+    _x27 = -_x24*_x26
+    _x28 = _x14 - _x19 + _x2
+    _x29 = -_x24*_x28
+    _x30 = 115000*_x12
+    _x31 = a**2
+    _x32 = 26450*Iw
+    _x33 = b**2
+    _x34 = _x0*mbc
+    _x35 = 250000*mbc
+    _x36 = 2500000*_x12
+    _x37 = a*voff_f
+    _x38 = b*voff_r
+    _x39 = 1150000*Iw
+    _x40 = _x31*voff_f
+    _x41 = _x33*voff_r
+    _x42 = _x35*hoff**3
+    _x43 = 1000*_x34
+    _x44 = 12500000*Iw
+    _x45 = 125000*_x34
+    _x46 = 125000*_x11
+    _x47 = _x24*(1150*_x12 + _x23)
+    _x48 = _x24*(1150*Iw*hoff - _x10 - _x15 - _x17 + _x20)
+    _x49 = span**2
+    _x50 = chord*span
+    _x51 = 4*_x50
+    _x52 = chord**2
+    _x53 = 4*_x52
+    _x54 = _x49*cf
+    _x55 = _x49*cr
+    _x56 = np.pi*rho
+    _x57 = _x56*u
+    _x58 = span**3
+    _x59 = _x58*chord
+    _x60 = _x57*_x59
+    _x61 = 2*_x60
+    _x62 = _x49*_x57
+    _x63 = _x53*_x62
+    _x64 = alpha0**2
+    _x65 = 40*_x50
+    _x66 = 40*_x52
+    _x67 = 1/(10*_x49 + _x65 + _x66)
+    _x68 = 10*a
+    _x69 = a*cf
+    _x70 = _x52*_x62
+    _x71 = 2*_x70
+    _x72 = 20*_x70*a
+    _x73 = -20*np.pi*_x49*_x52*_x64*b*rho*u - 20*np.pi*_x49*_x52*b*rho*u - 10*_x49*b*cr - 40*_x52*b*cr + _x54*_x68 - 10*np.pi*_x58*b*chord*rho*u + _x60*_x68 + _x60 + _x64*_x71 + _x64*_x72 + _x65*_x69 + _x66*_x69 + _x71 + _x72 - 40*b*chord*cr*span
+    _x74 = -cf
+    _x75 = -cr
+    _x76 = _x60*alpha0
+    _x77 = 800*_x50
+    _x78 = 800*_x52
+    _x79 = 200*_x49
+    _x80 = _x31*cf
+    _x81 = _x33*cr
+    _x82 = 200*_x31
+    _x83 = 200*_x33
+    _x84 = 320*a
+    _x85 = _x70*alpha0
+    _x86 = 240*b
+    _x87 = 400*_x70
+    _x88 = _x64*_x70
+    _x89 = 400*_x88
+    _x90 = -b*cr
+    _x91 = _x50*hoff
+    _x92 = 100*_x91
+    _x93 = _x52*hoff
+    _x94 = 100*_x93
+    _x95 = _x49*hoff
+    _x96 = 25*_x95
+    _x97 = u**2
+    _x98 = _x56*_x97
+    _x99 = _x59*_x98
+    _x100 = 250*_x99
+    _x101 = _x100*voff_f
+    _x102 = _x52*_x98
+    _x103 = _x102*_x49
+    _x104 = 500*_x103
+    _x105 = _x104*voff_f
+    _x106 = _x104*voff_r
+    _x107 = 46*_x103
+    _x108 = 23*_x99
+    _x109 = _x107*_x64
+    _x110 = -_x107 - _x108 - _x109
+    _x111 = 200*_x91
+    _x112 = 200*_x93
+    _x113 = 50*_x95
+    _x114 = 1/(_x111 + _x112 + _x113)
+    _x115 = a*kf
+    _x116 = b*kr
+    _x117 = _x108*a
+    _x118 = _x99*hoff
+    _x119 = 100*_x118
+    _x120 = 500*_x99
+    _x121 = _x120*_x37
+    _x122 = _x107*a
+    _x123 = _x79*_x93*_x98
+    _x124 = 1000*_x103
+    _x125 = _x124*_x37
+    _x126 = _x124*_x38
+    _x127 = _x123*_x64
+    _x128 = _x120*voff_f
+    _x129 = _x124*voff_f
+    _x130 = _x124*voff_r
+    _x131 = 2000*_x91
+    _x132 = 2000*_x93
+    _x133 = 500*_x95
+    _x134 = 4000*voff_f
+    _x135 = _x103*_x134
+    _x136 = 460*_x103
+    _x137 = _x136*b
+    _x138 = 230*_x99
+    _x139 = _x136*a
+    _x140 = _x99*voff_r
+    _x141 = _x103*voff_r
+    _x142 = 3000*_x141
+    _x143 = 10000*_x103
+    _x144 = _x143*_x37
+    _x145 = 5000*_x99
+    _x146 = _x143*_x38
+    _x147 = -_x107*alpha0 + _x108*alpha0
+    _x148 = 4000*_x91
+    _x149 = 4000*_x93
+    _x150 = 1000*_x95
+    _x151 = 1/(_x148 + _x149 + _x150)
+    _x152 = _x31*kf
+    _x153 = _x33*kr
+    _x154 = 184*_x99
+    _x155 = 1000*_x118
+    _x156 = _x37*_x99
+    _x157 = _x99*alpha0
+    _x158 = 69*_x157
+    _x159 = _x38*_x99
+    _x160 = 368*_x103
+    _x161 = _x160*a
+    _x162 = 460*_x99
+    _x163 = 276*_x103*b
+    _x164 = 2000*_x102*_x95
+    _x165 = _x164*a
+    _x166 = 8000*_x103
+    _x167 = _x166*_x37
+    _x168 = 10000*_x99
+    _x169 = _x103*alpha0
+    _x170 = _x164*b
+    _x171 = _x103*_x38
+    _x172 = 6000*_x171
+    _x173 = 920*_x103
+    _x174 = _x173*_x31
+    _x175 = _x173*_x33
+    _x176 = 20000*_x103
+    _x177 = _x176*_x40
+    _x178 = _x176*_x41
+    _x179 = _x173*a
+    _x180 = _x166*voff_f
+    _x181 = _x176*_x37
+    _x182 = 6000*_x141
+    _x183 = 20000*_x171
+    _x184 = 9000*voff_f
+    _x185 = _x184 - 414
+    _x186 = 1/np.pi
+    _x187 = (1/5)*_x186/hoff
+    _x188 = 180*_x186
+    _x189 = -_x188
+    _x190 = 9000*voff_r
+    _x191 = _x190 - 414
+    _x192 = 1/u
+    _x193 = -_x188*_x192
+    _x194 = _x186*_x192
+    return (
+        (1/1250)*_x1*(1250*_x0*m + _x2 - _x3*voff_f - _x3*voff_r + _x4*_x5 + _x5*_x6 + _x8 + _x9),
+        _x25,
+        _x27,
+        _x29,
+        _x25,
+        (1/125000)*_x1*(125000*I*_x0 + _x0*_x13 + 100000*_x11*a + 75000*_x11*b + 34375*_x11 + _x30*a - _x30*b + _x31*_x32 + _x31*_x4*_x44 + _x31*_x45 + _x31*_x46 + _x32*_x33 + _x33*_x44*_x6 + _x33*_x45 + _x33*_x46 + 4*_x34 + _x35*hoff**4 - _x36*_x37 + _x36*_x38 - _x39*_x40 - _x39*_x41 + _x4*_x45 + _x42*a + _x42*b + _x43*voff_f + _x43*voff_r + _x45*_x6),
+        _x47,
+        _x48,
+        _x27,
+        _x47,
+        _x24*(_x26 + _x7*muf),
+        _x29,
+        _x48,
+        _x24*(_x28 + _x7*mur),
+        (_x51*cf + _x51*cr + _x53*cf + _x53*cr + _x54 + _x55 + _x61 + _x63*_x64 + _x63)/(_x49 + _x51 + _x53),
+        _x67*(-_x61*alpha0 - _x63*alpha0 - _x73),
+        _x74,
+        _x75,
+        _x67*(2*np.pi*_x49*_x52*alpha0*rho*u - _x73 - _x76),
+        (_x31*_x87 + _x31*_x89 + _x33*_x87 + _x33*_x89 + _x54*_x82 + _x55*_x83 + _x60*_x82 + _x60*_x83 + 160*_x60*a + 120*_x60*b + 50*_x60 + _x70*_x84 + _x70*_x86 + 100*_x70 - _x72*alpha0 - 30*_x76*a - 90*_x76*b - 39*_x76 + _x77*_x80 + _x77*_x81 + _x78*_x80 + _x78*_x81 + _x84*_x88 - 60*_x85*b - 26*_x85 + _x86*_x88 + 120*_x88)/(_x77 + _x78 + _x79),
+        _x69,
+        _x90,
+        _x74,
+        _x69,
+        cf,
+        _x75,
+        _x90,
+        cr,
+        (_x100*voff_r + _x101 + _x105*_x64 + _x105 + _x106*_x64 + _x106 + _x110 + _x92*kf + _x92*kr + _x94*kf + _x94*kr + _x96*kf + _x96*kr)/(_x92 + _x94 + _x96),
+        _x114*(-_x107*b - _x108*b + _x109*a - _x109*b - _x111*_x115 + _x111*_x116 - _x112*_x115 + _x112*_x116 - _x113*_x115 + _x113*_x116 + _x117 + _x119 + _x120*_x38 - _x121 + _x122 + _x123 - _x125*_x64 - _x125 + _x126*_x64 + _x126 + _x127),
+        _x114*(-_x110 - _x111*kf - _x112*kf - _x113*kf - _x128 - _x129*_x64 - _x129),
+        _x114*(-_x110 - _x111*kr - _x112*kr - _x113*kr - _x120*voff_r - _x130*_x64 - _x130),
+        (_x101*alpha0 - _x105*alpha0 + _x107 + _x108 + _x109 - _x115*_x131 - _x115*_x132 - _x115*_x133 + _x116*_x131 + _x116*_x132 + _x116*_x133 - _x135*_x64 - _x135 - _x137*_x64 - _x137 + _x138*a - _x138*b + _x139*_x64 + _x139 - 750*_x140*alpha0 + 1500*_x140 + 1500*_x141*alpha0 + _x142*_x64 + _x142 - _x144*_x64 - _x144 - _x145*_x37 + _x145*_x38 + _x146*_x64 + _x146 + _x147 - 2000*_x99*voff_f)/(_x131 + _x132 + _x133),
+        _x151*(_x117*alpha0 - _x119*alpha0 - _x119 - _x121*alpha0 - _x122*alpha0 + _x123*alpha0 - _x123 + _x125*alpha0 - _x127 + _x148*_x152 + _x148*_x153 + _x149*_x152 + _x149*_x153 + _x150*_x152 + _x150*_x153 - _x154*a - _x155*a + _x155*b + 4000*_x156 - 1500*_x157*_x38 + _x158*b + 3000*_x159 - _x161*_x64 - _x161 - _x162*_x31 - _x162*_x33 - _x163*_x64 - _x163 - _x165*_x64 - _x165 + _x167*_x64 + _x167 + _x168*_x40 + _x168*_x41 + 3000*_x169*_x38 - 138*_x169*b + _x170*_x64 + _x170 + _x172*_x64 + _x172 - _x174*_x64 - _x174 - _x175*_x64 - _x175 + _x177*_x64 + _x177 + _x178*_x64 + _x178 - 138*_x99*b),
+        _x151*(_x115*_x148 + _x115*_x149 + _x115*_x150 - _x128*alpha0 + _x129*alpha0 + _x134*_x99 + _x147 - _x154 + 10000*_x156 - _x160*_x64 - _x160 - _x162*a - _x179*_x64 - _x179 + _x180*_x64 + _x180 + _x181*_x64 + _x181),
+        _x151*(-_x116*_x148 - _x116*_x149 - _x116*_x150 - 3000*_x140 - _x142*alpha0 - _x158 - 10000*_x159 - _x182*_x64 - _x182 - _x183*_x64 - _x183 + 920*np.pi*_x49*_x52*_x64*_x97*b*rho + 276*np.pi*_x49*_x52*_x64*_x97*rho + 138*np.pi*_x49*_x52*_x97*alpha0*rho + 920*np.pi*_x49*_x52*_x97*b*rho + 276*np.pi*_x49*_x52*_x97*rho + 1500*np.pi*_x58*_x97*alpha0*chord*rho*voff_r + 460*np.pi*_x58*_x97*b*chord*rho + 138*np.pi*_x58*_x97*chord*rho),
+        -kf,
+        _x115,
+        kf + kt,
+        -kr,
+        -_x116,
+        kr + kt,
+        kt,
+        kt,
+        1,
+        1,
+        1,
+        1,
+        1,
+        -a - b,
+        -_x185*_x187,
+        _x187*(_x184*a - 414*a),
+        _x185*_x187,
+        _x189,
+        -_x187*_x191,
+        _x187*(-_x190*b + 414*b),
+        _x187*_x191,
+        _x189,
+        _x193,
+        _x194*(180*a + 72),
+        _x193,
+        _x194*(-180*b - 54),
+    )
 
 
 def _speed_kernel(a, b, m, I, kf, kr, cf, cr, kt, muf, mur, g, mbc, hoff, voff_f, voff_r, mw, Iw, span, chord, alpha0, rho):

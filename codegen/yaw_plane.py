@@ -78,6 +78,7 @@ _DEPENDS = (('M', ('m', 'Izz')), ('C', ('u', 'a', 'b', 'cf', 'cr')), ('K', ('a',
 _ZERO = ('G', 'R', 'Fq', 'D')
 _SPEED_POWERS = (('M', (0,)), ('C', (-1,)), ('K', (0,)), ('F', (0,)), ('G', ()), ('R', ()), ('S', (0,)), ('Fq', ()), ('Cq', (0,)), ('Cv', (-1, 0)), ('Ca', (0,)), ('D', ()))
 _UNUSED = ()
+_POINT_ENTRIES = (('M', (0, 3)), ('C', (0, 1, 2, 3)), ('K', (1, 3)), ('F', (0, 1)), ('S', (0, 3)), ('Cq', (5,)), ('Cv', (1, 4)), ('Ca', (2,)))
 _CONDITIONS = (
     ('chassis', 'mass', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('m',)),
     ('chassis', 'moment of inertia Izz', 'range', (0.0, False, None, False), 'InertiaError', 'must not be negative', ('Izz',)),
@@ -803,6 +804,187 @@ class _NumericCore:
         )
 
 
+class _PointLayout(NamedTuple):
+    """Where :meth:`_PointPath._state_space_at` keeps the matrices of one point.
+
+    One flat buffer of ``size`` floats: ``M`` (``nv x nv``) from 0, the right-hand
+    sides ``[K, C, F, G]`` (``nv x width``) from ``rhs``, the system matrix ``P``
+    (``(nx + ny) x (nx + nu)``) from ``system``, ``Ca`` (``ny x nv``) from ``ca``.
+    ``entries``: the offset of each entry of the point kernel; ``blocks``: per nonzero
+    matrix, its name and the offsets of all its entries (row-major); ``sign``: -1 on
+    the ``K, C`` columns of ``M^-1 [K, C, F]``, +1 on the ``F`` columns.
+    """
+
+    nq: int
+    nv: int
+    nu: int
+    ny: int
+    width: int
+    rhs: int
+    system: int
+    ca: int
+    size: int
+    entries: np.ndarray
+    blocks: tuple
+    sign: np.ndarray
+
+
+def _point_layout(shapes: dict, zero: frozenset, entries: tuple) -> _PointLayout:
+    """The :class:`_PointLayout` of a model's matrix ``shapes`` (``entries``: the point
+    kernel's ``_POINT_ENTRIES``, flat positions within each matrix)."""
+    nq, nv = shapes["R"][0], shapes["M"][0]
+    nu, ny = shapes["F"][1], shapes["Cq"][0]
+    nx = nq + nv
+    width = nx + nu + (nu if "G" not in zero else 0)
+    rhs = nv * nv
+    system = rhs + nv * width
+    ca = system + (nx + ny) * (nx + nu)
+    size = ca + (ny * nv if "Ca" not in zero else 0)
+    # (start, row length, first row, first column) of each matrix in the buffer
+    place = {"M": (0, nv, 0, 0), "K": (rhs, width, 0, 0), "C": (rhs, width, 0, nq),
+             "F": (rhs, width, 0, nx), "G": (rhs, width, 0, nx + nu),
+             "R": (system, nx + nu, 0, 0), "S": (system, nx + nu, 0, nq),
+             "Fq": (system, nx + nu, 0, nx), "Cq": (system, nx + nu, nx, 0),
+             "Cv": (system, nx + nu, nx, nq), "D": (system, nx + nu, nx, nx),
+             "Ca": (ca, nv, 0, 0)}
+
+    def offsets(name: str, flat: Any) -> list[int]:
+        start, row, first_row, first_col = place[name]
+        cols = shapes[name][1]
+        return [start + (first_row + k // cols) * row + first_col + k % cols for k in flat]
+
+    placed = [i for name, flat in entries for i in offsets(name, flat)]
+    blocks = tuple((name, np.array(offsets(name, range(r * c)), dtype=np.intp))
+                   for name, (r, c) in shapes.items() if name not in zero and r * c)
+    sign = np.concatenate([-np.ones(nx), np.ones(nu)])
+    return _PointLayout(nq, nv, nu, ny, width, rhs, system, ca, size,
+                        np.array(placed, dtype=np.intp), blocks, sign)
+
+
+def _point_default(default: Any) -> float | None:
+    """A parameter's default as a finite float, or None (none, or the general path's to
+    judge)."""
+    try:
+        value = float(default)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return value if math.isfinite(value) else None
+
+
+class _PointPath:
+    """The single-point evaluation of :class:`NumericModel` (see the module docstring)."""
+
+    # set by NumericModel.__init__
+    _index: dict[str, int]
+    _unused: frozenset
+    _point_defaults: list[float | None]
+    _point_kernel: Any
+    _layout: _PointLayout
+    _kernel: Any
+    _conditions: tuple
+    _condition_kernel: Any
+    _depends: dict[str, tuple[str, ...]]
+    _rows: list[int] | None
+    _cols: list[int] | None
+
+    def _point_values(self, params: dict[str, Any]) -> list[float] | None:
+        """The values in kernel order as floats when every given value is a plain finite
+        Python number (or NumPy float) of a parameter and the others have defaults;
+        else None."""
+        values = list(self._point_defaults)
+        index = self._index
+        for name, given in params.items():
+            kind = type(given)
+            if kind is not float and kind is not int and not isinstance(given, float):
+                return None  # arrays, strings, bools, complex: the general path
+            try:
+                number = float(given)
+            except OverflowError:
+                return None
+            if not math.isfinite(number):
+                return None
+            i = index.get(name)
+            if i is None:
+                if name in self._unused:
+                    continue
+                return None
+            values[i] = number
+        return None if None in values else values  # type: ignore[return-value]
+
+    def _state_space_at(self, values: list[float]) -> Any:
+        """``StateSpaceMatrices`` at one point of float ``values``, or None where the
+        general path must decide (see the module docstring)."""
+        layout = self._layout
+        try:
+            with np.errstate(all="ignore"):
+                if self._conditions and self._condition_kernel is not None and not _all_hold(
+                        self._conditions, self._condition_kernel(*values)):
+                    return None
+                buf = np.zeros(layout.size)
+                if self._point_kernel is not None:
+                    buf[layout.entries] = self._point_kernel(*values)
+                else:
+                    for (_, at), m in zip(layout.blocks, self._point_arrays(values),
+                                          strict=True):
+                        buf[at] = np.ravel(m)
+                return self._solve_point(buf, layout)
+        except (ArithmeticError, TypeError, ValueError):  # LinAlgError is a ValueError
+            return None
+
+    def _point_arrays(self, values: list[float]) -> list[np.ndarray]:
+        """The nonzero matrices of ``_kernel`` at one point, in the layout's order."""
+        mats = dict(zip(Matrices._fields, self._kernel(*values), strict=True))
+        return [mats[name] for name, _ in self._layout.blocks]
+
+    def _solve_point(self, buf: np.ndarray, layout: _PointLayout) -> Any:
+        nq, nv, nu, ny, width = layout.nq, layout.nv, layout.nu, layout.ny, layout.width
+        nx = nq + nv
+        P = buf[layout.system : layout.ca].reshape(nx + ny, nx + nu)
+        if nv:
+            M = buf[: layout.rhs].reshape(nv, nv)
+            rhs = buf[layout.rhs : layout.system].reshape(nv, width)
+            M_inv = self._constant_mass_inverse(M)
+            if M_inv is not None:
+                X = M_inv @ rhs
+            else:
+                if not (M == M.T).all() and not _positive_definite(M):
+                    return None
+                np.linalg.cholesky(M)  # raises unless positive definite
+                X = np.linalg.solve(M, rhs)
+            # the speed rows of [A, B]: -M^-1 K, -M^-1 C, M^-1 F
+            np.multiply(X[:, : nx + nu], layout.sign, out=P[nq:nx])
+            if layout.ca < layout.size:  # y += Ca v': [Cq, Cv, D] += Ca [-MK, -MC, MF]
+                Ca = buf[layout.ca :].reshape(ny, nv)
+                P[nx:] += Ca @ P[nq:nx]
+            if width > nx + nu:  # x = [q, v - M^-1 G u]: [B; D] += [S; -MC; Cv] M^-1 G
+                P[:, nx:] += P[:, nq:nx] @ X[:, nx + nu :]
+        if self._rows is not None or self._cols is not None:
+            rows = list(range(nx)) + [nx + i for i in (self._rows if self._rows is not None
+                                                       else range(ny))]
+            cols = list(range(nx)) + [nx + j for j in (self._cols if self._cols is not None
+                                                       else range(nu))]
+            P = P[np.ix_(rows, cols)]
+        # every matrix reaches P, so a non-finite entry shows in its sum (which may also
+        # overflow for finite entries: the general path decides)
+        if not math.isfinite(P.sum()):
+            return None
+        return StateSpaceMatrices(P[:nx, :nx], P[:nx, nx:], P[nx:, :nx], P[nx:, nx:])
+
+    def _constant_mass_inverse(self, M: np.ndarray) -> np.ndarray | None:
+        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
+
+        None when M depends on parameters (or is not symmetric positive definite).
+        """
+        if self._depends.get("M"):
+            return None
+        M_inv = self.__dict__.get("_mass_inverse")
+        if M_inv is None:
+            if not (np.isfinite(M).all() and _positive_definite(M)):
+                return None
+            M_inv = self._mass_inverse = np.linalg.inv(M)
+        return M_inv
+
+
 class ModelSpec(NamedTuple):
     """What a :class:`NumericModel` is built from (the names of a generated module).
 
@@ -813,7 +995,10 @@ class ModelSpec(NamedTuple):
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
     ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
     kind, bounds, error, requirement, parameter names)`` of what the items require of
-    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound;
+    ``point_kernel(*floats)``, the nonzero entries of all matrices at one point, placed
+    by ``point_entries``, rows ``(matrix, flat positions)`` (optional: without it a
+    point is read from ``kernel``).
     """
 
     name: str
@@ -831,6 +1016,8 @@ class ModelSpec(NamedTuple):
     unused: tuple = ()
     conditions: tuple = ()
     condition_kernel: Callable[..., tuple] | None = None
+    point_kernel: Callable[..., tuple] | None = None
+    point_entries: tuple = ()
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
@@ -838,10 +1025,11 @@ class ModelSpec(NamedTuple):
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
                    ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
-                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"),
+                   ns.get("_point_kernel"), ns.get("_POINT_ENTRIES", ()))
 
 
-class NumericModel(_NumericCore):
+class NumericModel(_PointPath, _NumericCore):
     """Fast numeric evaluation of one linear model.
 
     The model is ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
@@ -890,25 +1078,29 @@ class NumericModel(_NumericCore):
     chunk_entries = 2**20
 
     def __init__(self, spec: ModelSpec):
-        (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
-        self._conditions = tuple(conditions)
-        self._condition_kernel = condition_kernel
-        self.name = name
-        self.parameter_table = tuple(tuple(p) for p in parameters)
+        self.name = spec.name
+        self.parameter_table = tuple(tuple(p) for p in spec.parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
         self._index = {n: i for i, n in enumerate(self.parameter_names)}
-        self.unused_names = tuple(n for n in unused if n not in self._index)
-        self.states = list(states)
-        self.inputs = list(inputs)
-        self.outputs = list(outputs)
-        self.shapes = dict(shapes)
-        self._depends = dict(depends)
-        self._zero = frozenset(zero)
-        self._kernel = kernel
-        self.speed = speed if speed_kernel is not None else None
-        self._speed_powers = dict(speed_powers or {}) if speed_kernel is not None else None
-        self._speed_kernel = speed_kernel
+        self.unused_names = tuple(n for n in spec.unused if n not in self._index)
+        self._unused = frozenset(self.unused_names)
+        self.states = list(spec.states)
+        self.inputs = list(spec.inputs)
+        self.outputs = list(spec.outputs)
+        self.shapes = dict(spec.shapes)
+        self._depends = dict(spec.depends)
+        self._zero = frozenset(spec.zero)
+        self._kernel = spec.kernel
+        self._conditions = tuple(spec.conditions)
+        self._condition_kernel = spec.condition_kernel
+        has_speed = spec.speed_kernel is not None
+        self.speed = spec.speed if has_speed else None
+        self._speed_powers = dict(spec.speed_powers or {}) if has_speed else None
+        self._speed_kernel = spec.speed_kernel
+        # the single-point path (symeom.numeric._point): what does not depend on the values
+        self._point_kernel = spec.point_kernel if spec.point_entries else None
+        self._point_defaults = [_point_default(p[1]) for p in self.parameter_table]
+        self._layout = _point_layout(self.shapes, self._zero, spec.point_entries)
         self._rows = None  # output rows of a subsystem (None: all)
         self._cols = None  # input columns of a subsystem (None: all)
 
@@ -1011,73 +1203,15 @@ class NumericModel(_NumericCore):
             matrix fails too; use :meth:`subsystem` for a part of the outputs.
         """
         self._keywords_only(args, "state_space")
-        values, batch = self._values(params)
-        if not batch:
-            point = self._state_space_point(values)
+        floats = self._point_values(params)
+        if floats is not None:
+            point = self._state_space_at(floats)
             if point is not None:
                 return point
+        values, batch = self._values(params)
         mats, mask, problems = self._checked(values, batch, Matrices._fields)
         ss = self._state_space(mats, values)
         return StateSpaceMatrices(*self._finish(ss, batch, mask, problems))
-
-    def _state_space_point(self, values: list[np.ndarray]) -> StateSpaceMatrices | None:
-        """A, B, C, D at a single point with plain 2-D arrays (no batch machinery).
-
-        None where a result is not finite or M is not symmetric positive definite: the
-        general path then names the problem.
-        """
-        self._condition_problems(values, ())  # a violated condition raises here
-        with np.errstate(all="ignore"):
-            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
-            M = mats.M
-            nv = M.shape[0]
-            M_inv = self._constant_mass_inverse(M) if nv else None
-            if nv and M_inv is None and not _positive_definite(M):
-                return None
-            has_g = "G" not in self._zero
-            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
-                                [mats.K, mats.C, mats.F])
-            X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            # _assemble's blocks, written in place (a point needs no broadcasting)
-            nq, nu = mats.R.shape[1], mats.F.shape[1]
-            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
-            A = np.empty((nq + nv, nq + nv))
-            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
-            np.negative(MK, out=A[nq:, :nq])
-            np.negative(MC, out=A[nq:, nq:])
-            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
-            if "Ca" not in self._zero:
-                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
-            B = np.zeros((nq + nv, nu))
-            if has_g:
-                MG = X[:, nq + nv + nu :]
-                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
-                D = D + Cv @ MG
-            else:
-                B[nq:] = MF
-            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
-                B[:nq] += mats.Fq
-            C = np.empty((Cq.shape[0], nq + nv))
-            C[:, :nq], C[:, nq:] = Cq, Cv
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
-            # sum (which may also overflow for finite entries: the general path decides)
-            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
-                return None
-            return StateSpaceMatrices(A, B, C, D)
-
-    def _constant_mass_inverse(self, M: np.ndarray) -> np.ndarray | None:
-        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
-
-        None when M depends on parameters (or is not symmetric positive definite).
-        """
-        if self._depends.get("M"):
-            return None
-        M_inv = self.__dict__.get("_mass_inverse")
-        if M_inv is None:
-            if not (np.isfinite(M).all() and _positive_definite(M)):
-                return None
-            M_inv = self._mass_inverse = np.linalg.inv(M)
-        return M_inv
 
     def subsystem(self, inputs: Iterable[int] | None = None,
                   outputs: Iterable[int] | None = None) -> NumericModel:
@@ -1252,6 +1386,33 @@ def _kernel(u, a, b, m, Izz, cf, cr):
     _Ca[..., 1, 0] = 1
     _D = np.zeros((3, 1))
     return (_M, _C, _K, _F, _G, _R, _S, _Fq, _Cq, _Cv, _Ca, _D)
+
+
+def _point_kernel(u, a, b, m, Izz, cf, cr):
+    """The nonzero entries of all matrices at one point (floats), as in _POINT_ENTRIES."""
+    _x0 = 1/u
+    _x1 = cf + cr
+    _x2 = a*cf
+    _x3 = _x2 - b*cr
+    _x4 = _x0*_x3
+    return (
+        m,
+        Izz,
+        _x0*_x1,
+        _x4,
+        _x4,
+        _x0*(a**2*cf + b**2*cr),
+        -_x1,
+        -_x3,
+        cf,
+        _x2,
+        1,
+        1,
+        -1,
+        1,
+        _x0,
+        1,
+    )
 
 
 def _speed_kernel(a, b, m, Izz, cf, cr):

@@ -164,6 +164,19 @@ class LabelledStateSpace(_Matrices):
                           outputs=list(self.outputs) or None, name=self.name or None)
 
     @classmethod
+    def _labelled(cls, matrices: Iterable[Any], states: tuple[str, ...],
+                  inputs: tuple[str, ...], outputs: tuple[str, ...], name: str
+                  ) -> LabelledStateSpace:
+        """The record of ``matrices`` (four) with labels already tuples of str (no checks:
+        the compiled models' fast construction)."""
+        self = tuple.__new__(cls, matrices)
+        object.__setattr__(self, "states", states)
+        object.__setattr__(self, "inputs", inputs)
+        object.__setattr__(self, "outputs", outputs)
+        object.__setattr__(self, "name", name)
+        return self
+
+    @classmethod
     def of_model(cls, model: Any, matrices: Iterable[Any]) -> LabelledStateSpace:
         """``matrices`` (``A, B, C, D`` of ``model.state_space()``) labelled with the
         model's ``states``, ``inputs``, ``outputs`` (``STATES``, ... of a generated

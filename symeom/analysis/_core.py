@@ -86,10 +86,14 @@ def model_parameters(function: Callable[..., Any], model: Any,
         raise ParameterError(None, f"{where}: params must be a mapping of parameter names to "
                                    f"values, got {type(params).__name__}")
     if params is None:
-        options = analysis_options(function)
-        model_names = {str(getattr(p, "name", p)) for p in getattr(model, "parameters", ())}
-        clash = sorted(n for n in options.keys() & model_names
-                       if given is not None and n in given and _differs(given[n], options[n]))
+        # only an option set to another value than its default can hide a parameter
+        set_options = [] if given is None else [
+            n for n, d in analysis_options(function).items()
+            if n in given and _differs(given[n], d)]
+        clash: list[str] = []
+        if set_options:
+            model_names = {str(getattr(p, "name", p)) for p in getattr(model, "parameters", ())}
+            clash = sorted(n for n in set_options if n in model_names)
         if clash:
             listed = ", ".join(repr(n) for n in clash)
             raise ParameterError(
@@ -270,7 +274,12 @@ def as_linear_system(sys: Any, *, params: Mapping[str, Any] | None = None,
     >>> lin.A.shape
     (1, 1)
     """
-    params = model_parameters(as_linear_system, sys, params, kwargs, locals())
+    return _as_linear_system(sys, model_parameters(as_linear_system, sys, params, kwargs,
+                                                   locals()))
+
+
+def _as_linear_system(sys: Any, params: dict[str, Any]) -> LinearSystem:
+    """:func:`as_linear_system` with the parameter values already gathered."""
     if _is_statespace(sys):
         if params:
             raise TypeError(
@@ -340,14 +349,22 @@ def linear_system(
     of attack ``w / u`` at ``u = 0``, say) does not prevent the others.  Model parameters
     go in ``params`` (or as keywords, see :func:`model_parameters`).
     """
-    params = model_parameters(linear_system, sys, params, kwargs, locals())
+    return _linear_system(sys, inputs, outputs,
+                          model_parameters(linear_system, sys, params, kwargs, locals()))
+
+
+def _linear_system(sys: Any, inputs: Sequence[str | int] | str | int | None,
+                   outputs: Sequence[str | int] | str | int | None, params: dict[str, Any]
+                   ) -> LinearSystem:
+    """:func:`linear_system` with the parameter values already gathered
+    (:func:`model_parameters`, once per analysis call)."""
     if is_compiled_model(sys) and hasattr(sys, "subsystem") and (
         inputs is not None or outputs is not None
     ):
         iu = None if inputs is None else resolve_indices(inputs, list(sys.inputs), "input")
         iy = None if outputs is None else resolve_indices(outputs, list(sys.outputs), "output")
-        return as_linear_system(sys.subsystem(iu, iy), params=params)
-    return as_linear_system(sys, params=params).select(inputs, outputs)
+        return _as_linear_system(sys.subsystem(iu, iy), params)
+    return _as_linear_system(sys, params).select(inputs, outputs)
 
 
 def state_matrix(sys: Any, *, params: Mapping[str, Any] | None = None,

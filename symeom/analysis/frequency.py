@@ -17,9 +17,9 @@ import numpy as np
 
 from ._core import (
     LinearSystem,
+    _linear_system,
     finite_array,
     finite_eigvals,
-    linear_system,
     model_parameters,
     resolve_indices,
 )
@@ -378,7 +378,7 @@ def frequency_response(
     (5.0, -90.0)
     """
     params = model_parameters(frequency_response, sys_or_compiled, params, kwargs, locals())
-    lin = linear_system(sys_or_compiled, inputs, outputs, params=params)
+    lin = _linear_system(sys_or_compiled, inputs, outputs, params)
     omega = _omega(lin, omega_rad_s, frequency_hz)
     G = evaluate_transfer(lin.A, lin.B, lin.C, lin.D, 1j * omega, method=method)
     return FrequencyResponse(omega, G, lin.inputs, lin.outputs, dict(params))

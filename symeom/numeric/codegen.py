@@ -57,6 +57,8 @@ from ._evaluation import (
     _sort_eigenvalues,
     _split_columns,
 )
+from ._kernel_source import emit_kernel
+from ._point import _point_default, _point_layout, _PointLayout, _PointPath, _positive_definite
 from .eigen import _balanced, _deflated_one, _deflation, _eigvals_deflated
 from .runtime import (
     MATRIX_NAMES,
@@ -64,7 +66,6 @@ from .runtime import (
     ModelSpec,
     NumericModel,
     StateSpaceMatrices,
-    _positive_definite,
 )
 
 __all__ = ["module_source", "write_module"]
@@ -96,6 +97,10 @@ _RUNTIME = (
     _mass_problems,
     *CONDITION_RUNTIME,
     _NumericCore,
+    _PointLayout,
+    _point_layout,
+    _point_default,
+    _PointPath,
     ModelSpec,
     NumericModel,
 )
@@ -164,36 +169,6 @@ def _canonical(eqs: Equations, table: list[_Argument]) -> dict[str, sp.Matrix]:
     by_name = {p.name: sp.Symbol(p.ident) for p in table}
     rep = {s: by_name[s.name] for s in eqs.free_symbols}
     return {n: m.xreplace(rep) for n, m in eqs.matrices().items()}
-
-
-def _emit(name: str, args: list[str], blocks: list[tuple[str, sp.Matrix, list]], doc: str,
-          printer: _Printer) -> list[str]:
-    """A kernel function: one CSE over all entries of ``blocks``.
-
-    ``blocks`` is a list of ``(variable, matrix, shape_args)``; the function
-    returns the variables in a tuple, grouped by ``group`` when given.
-    """
-    entries, where = [], []
-    for k, (_, m, _) in enumerate(blocks):
-        for i in range(m.rows):
-            for j in range(m.cols):
-                if m[i, j] != 0:
-                    entries.append(m[i, j])
-                    where.append((k, i, j))
-    subs, reduced = sp.cse(entries, symbols=sp.numbered_symbols("_x"), order="canonical")
-    lines = [f"def {name}({', '.join(args)}):", f'    """{doc}"""']
-    for sym, expr in subs:
-        lines.append(f"    {sym} = {printer.doprint(expr)}")
-    assigned: dict[int, list[str]] = {}
-    for (k, i, j), expr in zip(where, reduced, strict=True):
-        assigned.setdefault(k, []).append(
-            f"    {blocks[k][0]}[..., {i}, {j}] = {printer.doprint(expr)}"
-        )
-    for k, (var, m, shape_args) in enumerate(blocks):
-        batch = f"_bshape({', '.join(shape_args)}) + " if shape_args else ""
-        lines.append(f"    {var} = np.zeros({batch}{tuple(m.shape)!r})")
-        lines += assigned.get(k, [])
-    return lines
 
 
 def _depends(mats: dict[str, sp.Matrix], table: list[_Argument]) -> dict[str, tuple[str, ...]]:
@@ -351,12 +326,14 @@ def _source(eqs: Equations, *, allow_undeclared: bool, speed: str | None = "u") 
     zero = [n for n in MATRIX_NAMES if mats[n].is_zero_matrix]
 
     blocks = [(f"_{n}", mats[n], [ident_of[d] for d in deps[n]]) for n in MATRIX_NAMES]
-    kernel = _emit(
+    kernel, point_kernel, point_entries = emit_kernel(
         "_kernel",
         args,
         blocks,
         "All matrices, each at the broadcast shape of the parameters it depends on.",
         printer,
+        point=("_point_kernel", "The nonzero entries of all matrices at one point (floats), "
+                                "as in _POINT_ENTRIES."),
     )
     kernel.append(f"    return ({', '.join(b[0] for b in blocks)})")
 
@@ -372,13 +349,13 @@ def _source(eqs: Equations, *, allow_undeclared: bool, speed: str | None = "u") 
                 sblocks.append((var, coeff, []))
                 group.append(var)
             groups.append(group)
-        skernel = _emit(
+        skernel = emit_kernel(
             "_speed_kernel",
             speed_args,
             sblocks,
             f"Coefficient matrices of the powers of {speed!r} (the other parameters, scalars).",
             printer,
-        )
+        )[0]
         skernel.append(
             "    return ("
             + ", ".join("(" + ", ".join(g) + ("," if len(g) == 1 else "") + ")" for g in groups)
@@ -408,11 +385,14 @@ def _source(eqs: Equations, *, allow_undeclared: bool, speed: str | None = "u") 
     out.append(f"_ZERO = {tuple(zero)!r}")
     out.append(f"_SPEED_POWERS = {speed_powers!r}")
     out.append(f"_UNUSED = {tuple(dropped_symbols(eqs, table))!r}")
+    out.append(f"_POINT_ENTRIES = {tuple((var[1:], p) for var, p in point_entries)!r}")
     conditions, ckernel = condition_source(eqs, table, printer)
     out += [*conditions, "", ""]
     out.append(_runtime_source().rstrip())
     out += ["", ""]
     out += kernel
+    out += ["", ""]
+    out += point_kernel
     out += ["", ""]
     out += skernel
     out += ["", ""]

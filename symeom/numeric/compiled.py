@@ -72,7 +72,9 @@ class LabelledNumericModel(NumericModel):
         -------
         LabelledStateSpace
         """
-        return LabelledStateSpace.of_model(self, super().state_space(*args, **params))
+        return LabelledStateSpace._labelled(
+            NumericModel.state_space(self, *args, **params), tuple(self.states),
+            tuple(self.inputs), tuple(self.outputs), str(self.name))
 
 
 class CompiledModel(LabelledNumericModel):

@@ -49,6 +49,7 @@ from ._evaluation import (
     _NumericCore,
     _sort_eigenvalues,
 )
+from ._point import _point_default, _point_layout, _PointPath
 from .eigen import _eigvals_deflated
 
 if TYPE_CHECKING:
@@ -67,7 +68,10 @@ class ModelSpec(NamedTuple):
     ``speed_powers`` and ``speed_kernel`` for the speed polynomial (optional);
     ``unused``, names accepted without effect; ``conditions``, rows ``(item, field,
     kind, bounds, error, requirement, parameter names)`` of what the items require of
-    their symbolic fields, and ``condition_kernel(*values)``, the values they bound.
+    their symbolic fields, and ``condition_kernel(*values)``, the values they bound;
+    ``point_kernel(*floats)``, the nonzero entries of all matrices at one point, placed
+    by ``point_entries``, rows ``(matrix, flat positions)`` (optional: without it a
+    point is read from ``kernel``).
     """
 
     name: str
@@ -85,6 +89,8 @@ class ModelSpec(NamedTuple):
     unused: tuple = ()
     conditions: tuple = ()
     condition_kernel: Callable[..., tuple] | None = None
+    point_kernel: Callable[..., tuple] | None = None
+    point_entries: tuple = ()
 
     @classmethod
     def from_namespace(cls, ns: dict) -> ModelSpec:
@@ -92,20 +98,11 @@ class ModelSpec(NamedTuple):
         return cls(ns["NAME"], ns["PARAMETERS"], ns["STATES"], ns["INPUTS"], ns["OUTPUTS"],
                    ns["SHAPES"], ns["_DEPENDS"], ns["_ZERO"], ns["_kernel"], ns["SPEED"],
                    ns["_SPEED_POWERS"], ns["_speed_kernel"], ns["_UNUSED"],
-                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"))
+                   ns.get("_CONDITIONS", ()), ns.get("_condition_kernel"),
+                   ns.get("_point_kernel"), ns.get("_POINT_ENTRIES", ()))
 
 
-def _positive_definite(M: np.ndarray) -> bool:
-    """Whether the square matrix ``M`` is symmetric (to rounding) and positive definite."""
-    if np.abs(M - M.T).max() > 1e-9 * np.abs(M).max():
-        return False
-    try:
-        np.linalg.cholesky(M)
-    except np.linalg.LinAlgError:
-        return False
-    return True
-
-class NumericModel(_NumericCore):
+class NumericModel(_PointPath, _NumericCore):
     """Fast numeric evaluation of one linear model.
 
     The model is ``q' = R q + S v``, ``M v' + C v + K q = F u + G u'``,
@@ -154,25 +151,29 @@ class NumericModel(_NumericCore):
     chunk_entries = 2**20
 
     def __init__(self, spec: ModelSpec):
-        (name, parameters, states, inputs, outputs, shapes, depends, zero, kernel, speed,
-         speed_powers, speed_kernel, unused, conditions, condition_kernel) = spec
-        self._conditions = tuple(conditions)
-        self._condition_kernel = condition_kernel
-        self.name = name
-        self.parameter_table = tuple(tuple(p) for p in parameters)
+        self.name = spec.name
+        self.parameter_table = tuple(tuple(p) for p in spec.parameters)
         self.parameter_names = tuple(p[0] for p in self.parameter_table)
         self._index = {n: i for i, n in enumerate(self.parameter_names)}
-        self.unused_names = tuple(n for n in unused if n not in self._index)
-        self.states = list(states)
-        self.inputs = list(inputs)
-        self.outputs = list(outputs)
-        self.shapes = dict(shapes)
-        self._depends = dict(depends)
-        self._zero = frozenset(zero)
-        self._kernel = kernel
-        self.speed = speed if speed_kernel is not None else None
-        self._speed_powers = dict(speed_powers or {}) if speed_kernel is not None else None
-        self._speed_kernel = speed_kernel
+        self.unused_names = tuple(n for n in spec.unused if n not in self._index)
+        self._unused = frozenset(self.unused_names)
+        self.states = list(spec.states)
+        self.inputs = list(spec.inputs)
+        self.outputs = list(spec.outputs)
+        self.shapes = dict(spec.shapes)
+        self._depends = dict(spec.depends)
+        self._zero = frozenset(spec.zero)
+        self._kernel = spec.kernel
+        self._conditions = tuple(spec.conditions)
+        self._condition_kernel = spec.condition_kernel
+        has_speed = spec.speed_kernel is not None
+        self.speed = spec.speed if has_speed else None
+        self._speed_powers = dict(spec.speed_powers or {}) if has_speed else None
+        self._speed_kernel = spec.speed_kernel
+        # the single-point path (symeom.numeric._point): what does not depend on the values
+        self._point_kernel = spec.point_kernel if spec.point_entries else None
+        self._point_defaults = [_point_default(p[1]) for p in self.parameter_table]
+        self._layout = _point_layout(self.shapes, self._zero, spec.point_entries)
         self._rows = None  # output rows of a subsystem (None: all)
         self._cols = None  # input columns of a subsystem (None: all)
 
@@ -275,73 +276,15 @@ class NumericModel(_NumericCore):
             matrix fails too; use :meth:`subsystem` for a part of the outputs.
         """
         self._keywords_only(args, "state_space")
-        values, batch = self._values(params)
-        if not batch:
-            point = self._state_space_point(values)
+        floats = self._point_values(params)
+        if floats is not None:
+            point = self._state_space_at(floats)
             if point is not None:
                 return point
+        values, batch = self._values(params)
         mats, mask, problems = self._checked(values, batch, Matrices._fields)
         ss = self._state_space(mats, values)
         return StateSpaceMatrices(*self._finish(ss, batch, mask, problems))
-
-    def _state_space_point(self, values: list[np.ndarray]) -> StateSpaceMatrices | None:
-        """A, B, C, D at a single point with plain 2-D arrays (no batch machinery).
-
-        None where a result is not finite or M is not symmetric positive definite: the
-        general path then names the problem.
-        """
-        self._condition_problems(values, ())  # a violated condition raises here
-        with np.errstate(all="ignore"):
-            mats = self._select(Matrices(*self._kernel(*values)))  # a point: no speed path
-            M = mats.M
-            nv = M.shape[0]
-            M_inv = self._constant_mass_inverse(M) if nv else None
-            if nv and M_inv is None and not _positive_definite(M):
-                return None
-            has_g = "G" not in self._zero
-            stacked = np.hstack([mats.K, mats.C, mats.F, mats.G] if has_g else
-                                [mats.K, mats.C, mats.F])
-            X = M_inv @ stacked if M_inv is not None else np.linalg.solve(M, stacked)
-            # _assemble's blocks, written in place (a point needs no broadcasting)
-            nq, nu = mats.R.shape[1], mats.F.shape[1]
-            MK, MC, MF = X[:, :nq], X[:, nq : nq + nv], X[:, nq + nv : nq + nv + nu]
-            A = np.empty((nq + nv, nq + nv))
-            A[:nq, :nq], A[:nq, nq:] = mats.R, mats.S
-            np.negative(MK, out=A[nq:, :nq])
-            np.negative(MC, out=A[nq:, nq:])
-            Cq, Cv, D = mats.Cq, mats.Cv, mats.D
-            if "Ca" not in self._zero:
-                Cq, Cv, D = Cq - mats.Ca @ MK, Cv - mats.Ca @ MC, D + mats.Ca @ MF
-            B = np.zeros((nq + nv, nu))
-            if has_g:
-                MG = X[:, nq + nv + nu :]
-                B[:nq], B[nq:] = mats.S @ MG, MF - MC @ MG
-                D = D + Cv @ MG
-            else:
-                B[nq:] = MF
-            if "Fq" not in self._zero:  # q' = R q + S v + Fq u
-                B[:nq] += mats.Fq
-            C = np.empty((Cq.shape[0], nq + nv))
-            C[:, :nq], C[:, nq:] = Cq, Cv
-            # every input matrix reaches A, B, C or D, so a non-finite entry shows in their
-            # sum (which may also overflow for finite entries: the general path decides)
-            if not np.isfinite(A.sum() + B.sum() + C.sum() + D.sum()):
-                return None
-            return StateSpaceMatrices(A, B, C, D)
-
-    def _constant_mass_inverse(self, M: np.ndarray) -> np.ndarray | None:
-        """``M^-1`` when M depends on no parameter: checked and inverted once, then reused.
-
-        None when M depends on parameters (or is not symmetric positive definite).
-        """
-        if self._depends.get("M"):
-            return None
-        M_inv = self.__dict__.get("_mass_inverse")
-        if M_inv is None:
-            if not (np.isfinite(M).all() and _positive_definite(M)):
-                return None
-            M_inv = self._mass_inverse = np.linalg.inv(M)
-        return M_inv
 
     def subsystem(self, inputs: Iterable[int] | None = None,
                   outputs: Iterable[int] | None = None) -> NumericModel:
