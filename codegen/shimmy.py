@@ -951,9 +951,13 @@ class _PointPath:
             if M_inv is not None:
                 X = M_inv @ rhs
             else:
-                if not (M == M.T).all() and not _positive_definite(M):
-                    return None
-                np.linalg.cholesky(M)  # raises unless positive definite
+                if not (M == M.T).all():
+                    if not _positive_definite(M):
+                        return None
+                elif not (2 * M.diagonal() > np.abs(M).sum(axis=1)).all():
+                    # not strictly diagonally dominant with a positive diagonal (which is
+                    # positive definite by Gershgorin's theorem, as most mass matrices are)
+                    np.linalg.cholesky(M)  # raises unless positive definite
                 X = np.linalg.solve(M, rhs)
             # the speed rows of [A, B]: -M^-1 K, -M^-1 C, M^-1 F
             np.multiply(X[:, : nx + nu], layout.sign, out=P[nq:nx])

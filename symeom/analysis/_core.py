@@ -198,6 +198,8 @@ def finite_array(value: Any, name: str, what: str = "") -> np.ndarray:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as e:
         raise NonFiniteError(None, f"{name} must be real numbers{what}: {e}") from None
+    if np.isfinite(arr).all():
+        return arr
     bad = ~np.isfinite(arr)
     if bad.any():
         where = np.argwhere(bad)[:3]

@@ -15,8 +15,9 @@ than the arithmetic, so :meth:`_PointPath._state_space_at` takes another road:
    ``[K, C, F, G]`` and the system matrix ``P = [[A, B], [C, D]]`` with its known
    blocks ``[R, S, Fq]`` and ``[Cq, Cv, D]`` already in place (a model without a
    point kernel, such as the float path's, copies its kernel's arrays there);
-3. ``M`` is checked (exactly symmetric, or symmetric to rounding, and Cholesky
-   factorable) and solved numerically once; ``-M^-1 [K, C]`` and ``M^-1 F`` are the
+3. ``M`` is checked (exactly symmetric, or symmetric to rounding; strictly
+   diagonally dominant with a positive diagonal, or Cholesky factorable) and solved
+   numerically once; ``-M^-1 [K, C]`` and ``M^-1 F`` are the
    speed rows of ``[A, B]``, ``Ca`` and ``G`` are folded in by two products.
 
 Anything doubtful returns None and the general path decides, with its checks and
@@ -190,9 +191,13 @@ class _PointPath:
             if M_inv is not None:
                 X = M_inv @ rhs
             else:
-                if not (M == M.T).all() and not _positive_definite(M):
-                    return None
-                np.linalg.cholesky(M)  # raises unless positive definite
+                if not (M == M.T).all():
+                    if not _positive_definite(M):
+                        return None
+                elif not (2 * M.diagonal() > np.abs(M).sum(axis=1)).all():
+                    # not strictly diagonally dominant with a positive diagonal (which is
+                    # positive definite by Gershgorin's theorem, as most mass matrices are)
+                    np.linalg.cholesky(M)  # raises unless positive definite
                 X = np.linalg.solve(M, rhs)
             # the speed rows of [A, B]: -M^-1 K, -M^-1 C, M^-1 F
             np.multiply(X[:, : nx + nu], layout.sign, out=P[nq:nx])
