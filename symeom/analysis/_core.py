@@ -244,12 +244,8 @@ def _labels(obj: Any, attr: str, n: int, prefix: str) -> list[str]:
     names = getattr(obj, attr, None)
     if names is None:
         return [f"{prefix}{i}" for i in range(n)]
-    if type(names) is list and len(names) == n and all(type(s) is str for s in names):
-        return list(names)  # symeom's compiled models: already the labels
-    names = list(names)
-    if len(names) != n:
-        return [f"{prefix}{i}" for i in range(n)]
-    return [str(s) for s in names]
+    names = list(map(str, names))
+    return names if len(names) == n else [f"{prefix}{i}" for i in range(n)]
 
 
 def as_linear_system(sys: Any, *, params: Mapping[str, Any] | None = None,
@@ -301,7 +297,8 @@ def _as_linear_system(sys: Any, params: dict[str, Any]) -> LinearSystem:
             str(getattr(sys, "name", "") or ""),
         )
     if is_compiled_model(sys):
-        A, B, C, D = (np.asarray(m) for m in sys.state_space(**params))
+        A, B, C, D = sys.state_space(**params)
+        A, B, C, D = np.asarray(A), np.asarray(B), np.asarray(C), np.asarray(D)
         n, m, p = A.shape[-1], B.shape[-1], C.shape[-2]
         return LinearSystem(
             A,

@@ -68,7 +68,7 @@ def evaluate_transfer(
     >>> complex(evaluate_transfer(A, B, C, D, np.array([0j]))[0, 0, 0])
     (0.5+0j)
     """
-    A, B, C, D = (np.asarray(X) for X in (A, B, C, D))
+    A, B, C, D = np.asarray(A), np.asarray(B), np.asarray(C), np.asarray(D)
     s = np.asarray(s, dtype=complex).ravel()
     if A.ndim == B.ndim == C.ndim == D.ndim == 2:
         batch: tuple = ()
@@ -99,7 +99,8 @@ def evaluate_transfer(
         with np.errstate(all="ignore"):
             try:
                 W = np.linalg.inv(V)
-                bound = np.sqrt(n) * np.sqrt((np.abs(W) ** 2).sum(axis=(-2, -1)))
+                bound = (np.sqrt(n * np.vdot(W, W).real) if not batch else  # ||W||_F^2
+                         np.sqrt(n) * np.sqrt((np.abs(W) ** 2).sum(axis=(-2, -1))))
             except np.linalg.LinAlgError:
                 W, bound = None, np.inf
         ok = bool((bound <= MODAL_COND_MAX).all()) if batch else bool(bound <= MODAL_COND_MAX)

@@ -13,6 +13,9 @@ The generated module holds
 * ``_kernel``: one function computing all eleven matrices
   ``M, C, K, F, G, R, S, Cq, Cv, Ca, D`` from one common-subexpression
   elimination (:func:`sympy.cse`) shared across them;
+* ``_point_kernel`` and ``_POINT_ENTRIES``: the same elimination returning the
+  nonzero entries as plain floats, and where they go, for the state space at a
+  single point (:mod:`symeom.numeric._point`);
 * ``_speed_kernel``: when every matrix is a Laurent polynomial in the speed
   (see :func:`symeom.symbolic.speed.speed_polynomial`), the speed-free coefficient
   matrices of each power of the speed, again from one shared elimination;
