@@ -935,7 +935,8 @@ class _PointPath:
                     return None
                 buf = np.zeros(layout.size)
                 if self._point_kernel is not None:
-                    buf[layout.entries] = self._point_kernel(*values)
+                    buf[layout.entries] = np.fromiter(self._point_kernel(*values), float,
+                                                      layout.entries.size)
                 else:
                     for (_, at), m in zip(layout.blocks, self._point_arrays(values),
                                           strict=True):
@@ -1225,6 +1226,10 @@ class NumericModel(_PointPath, _NumericCore):
             point = self._state_space_at(floats)
             if point is not None:
                 return point
+        return self._state_space_general(params)
+
+    def _state_space_general(self, params: dict[str, ArrayLike]) -> StateSpaceMatrices:
+        """:meth:`state_space` by the general (batch) path, with its checks and errors."""
         values, batch = self._values(params)
         mats, mask, problems = self._checked(values, batch, Matrices._fields)
         ss = self._state_space(mats, values)

@@ -166,7 +166,8 @@ class _PointPath:
                     return None
                 buf = np.zeros(layout.size)
                 if self._point_kernel is not None:
-                    buf[layout.entries] = self._point_kernel(*values)
+                    buf[layout.entries] = np.fromiter(self._point_kernel(*values), float,
+                                                      layout.entries.size)
                 else:
                     for (_, at), m in zip(layout.blocks, self._point_arrays(values),
                                           strict=True):

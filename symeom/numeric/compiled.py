@@ -72,9 +72,12 @@ class LabelledNumericModel(NumericModel):
         -------
         LabelledStateSpace
         """
+        self._keywords_only(args, "state_space")
+        floats = self._point_values(params)  # the runtime's state_space, one call less
+        point = self._state_space_at(floats) if floats is not None else None
         return LabelledStateSpace._labelled(
-            NumericModel.state_space(self, *args, **params), tuple(self.states),
-            tuple(self.inputs), tuple(self.outputs), str(self.name))
+            point if point is not None else self._state_space_general(params),
+            tuple(self.states), tuple(self.inputs), tuple(self.outputs), str(self.name))
 
 
 class CompiledModel(LabelledNumericModel):

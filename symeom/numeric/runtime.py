@@ -281,6 +281,10 @@ class NumericModel(_PointPath, _NumericCore):
             point = self._state_space_at(floats)
             if point is not None:
                 return point
+        return self._state_space_general(params)
+
+    def _state_space_general(self, params: dict[str, ArrayLike]) -> StateSpaceMatrices:
+        """:meth:`state_space` by the general (batch) path, with its checks and errors."""
         values, batch = self._values(params)
         mats, mask, problems = self._checked(values, batch, Matrices._fields)
         ss = self._state_space(mats, values)
