@@ -93,9 +93,20 @@ def exact_float(number: float) -> sp.Rational:
     """
     if number.is_integer():
         return sp.Integer(int(number))
+    return sp.Rational(*exact_ratio(number))
+
+
+def exact_ratio(number: float) -> tuple[int, int]:
+    """:func:`exact_float` as ``(numerator, denominator)`` in lowest terms (Python ints),
+    for callers that build SymPy's internal rationals directly (``number`` finite)."""
+    if number.is_integer():
+        return int(number), 1
     text = repr(number)
     if len(text.lstrip("-").replace(".", "").lstrip("0")) <= 12 and "e" not in text:
-        return sp.Rational(text)  # a short decimal is what was meant
+        whole, _, frac = text.partition(".")  # a short decimal is what was meant
+        p, q = int(whole + frac), 10 ** len(frac)
+        g = math.gcd(p, q)
+        return p // g, q // g
     x = abs(number)
     tol = Fraction(FLOAT_ULPS * math.ulp(x))
     exact = Fraction(x)
@@ -107,7 +118,7 @@ def exact_float(number: float) -> sp.Rational:
     short = Fraction(text.lstrip("-"))
     if short.denominator < q:
         p, q = short.numerator, short.denominator
-    return sp.Rational(-p if number < 0 else p, q)
+    return (-p if number < 0 else p), q
 
 
 def exact_floats(expr: sp.Expr) -> sp.Expr:

@@ -11,6 +11,7 @@ import sympy as sp
 
 from symeom import Beam, Body
 from symeom import thin_rod as public_thin_rod
+from symeom.parameters import exact_float
 
 
 def thin_rod(name: str, end1, end2, mass, **body) -> Body:
@@ -42,6 +43,12 @@ def unit_axis(axis) -> tuple:
 
     Returns ``axis / |axis|`` exactly (radicals for numbers, expressions for symbols).
     """
+    if all(type(c) is int or (type(c) is float and len(repr(c)) <= 8) for c in axis):
+        # short decimals are the decimals they read as; a rational over the square root
+        # of a rational is already in lowest form, no simplification needed
+        a = [exact_float(float(c)) for c in axis]
+        n = sp.sqrt(sum(c**2 for c in a))
+        return tuple(c / n for c in a)
     a = sp.Matrix([sp.nsimplify(c) if isinstance(c, float) else sp.sympify(c) for c in axis])
     n = sp.sqrt(sum(c**2 for c in a))
     return tuple(sp.simplify(c / n) for c in a)

@@ -8,6 +8,8 @@ strings (never parsed), booleans, complex numbers, arrays, NaN and infinity.
 
 from __future__ import annotations
 
+import math
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -16,11 +18,11 @@ from sympy.polys.domains import QQ, ZZ
 from sympy.polys.matrices import DomainMatrix
 
 from ..errors import FieldError, GeometryError, ModelError
-from ..parameters import item_symbols, signal_name, to_sympy
+from ..parameters import exact_ratio, item_symbols, signal_name, to_sympy
 
 __all__ = [
     "body_name", "check_count", "flag", "item_symbols", "matrix", "nonnegative",
-    "pair", "scalar", "signal_name", "vector3",
+    "pair", "plain_floats", "plain_fractions", "scalar", "signal_name", "vector3",
 ]
 
 
@@ -39,6 +41,14 @@ def scalar(value: Any, item: str | None = None, field: str = "value") -> sp.Expr
 
 def vector3(value: Any, item: str, field: str) -> sp.Matrix:
     """A 3-vector (column ``sympy.Matrix``) from a sequence of numbers/expressions."""
+    if type(value) is tuple or type(value) is list:
+        ratios = _plain_ratios(value)
+        if ratios is not None:
+            return _ratio_column(ratios)
+    elif isinstance(value, sp.MatrixBase) and value.shape == (3, 1) and \
+            getattr(value, "_rep", None) is not None and value._rep.domain in (ZZ, QQ):
+        return _ratio_column([(int(x.numerator), int(x.denominator))
+                              for x in value._rep.to_list_flat()])
     shape = getattr(value, "shape", None)
     if shape is not None and len(shape) == 2 and 1 not in shape:
         raise GeometryError(item, f"{field} must be a 3-vector, got a {shape[0]}x{shape[1]} "
@@ -55,6 +65,60 @@ def vector3(value: Any, item: str, field: str) -> sp.Matrix:
         raise GeometryError(item, f"{field} must be a 3-vector, got a nested sequence (a "
                                   f"matrix){_matrix_hint(field)}")
     return _column([scalar(v, item, f"{field}[{k}]") for k, v in enumerate(vals)])
+
+
+def _plain_ratios(values: list | tuple) -> list[tuple[int, int]] | None:
+    """``(p, q)`` of three plain finite numbers (int, float, Fraction, SymPy rational),
+    as :func:`scalar` would make them exact; None if any is something else (a symbol,
+    NaN, a string: :func:`scalar` says what is wrong with it)."""
+    if len(values) != 3:
+        return None
+    out = []
+    for v in values:
+        if type(v) is int:
+            out.append((v, 1))
+        elif isinstance(v, float):
+            if not math.isfinite(v):
+                return None
+            out.append(exact_ratio(float(v)))
+        elif isinstance(v, sp.Rational):
+            out.append((int(v.p), int(v.q)))
+        elif isinstance(v, sp.Float) and v.is_finite:
+            out.append(exact_ratio(float(v)))
+        elif isinstance(v, Fraction):
+            out.append((v.numerator, v.denominator))
+        else:
+            return None
+    return out
+
+
+def _ratio_column(ratios: list[tuple[int, int]]) -> sp.Matrix:
+    """The column of rationals ``p/q`` in SymPy's internal form (as :func:`_column`)."""
+    if all(q == 1 for _, q in ratios):
+        rep = DomainMatrix({i: {0: ZZ(p)} for i, (p, _) in enumerate(ratios) if p},
+                           (len(ratios), 1), ZZ)
+    else:
+        rep = DomainMatrix({i: {0: QQ(p, q)} for i, (p, q) in enumerate(ratios) if p},
+                           (len(ratios), 1), QQ)
+    return sp.MutableDenseMatrix._fromrep(rep)
+
+
+def plain_floats(m: sp.Matrix) -> list[float] | None:
+    """The entries of a matrix of rational numbers as floats (row by row), read from
+    SymPy's internal form without making SymPy numbers; None if it holds anything else."""
+    rep = getattr(m, "_rep", None)
+    if rep is None or rep.domain not in (ZZ, QQ):
+        return None
+    return [float(x) for x in rep.to_list_flat()]
+
+
+def plain_fractions(m: sp.Matrix) -> list[Fraction] | None:
+    """The entries of a matrix of rational numbers as exact Python fractions (row by
+    row); None if it holds anything else."""
+    rep = getattr(m, "_rep", None)
+    if rep is None or rep.domain not in (ZZ, QQ):
+        return None
+    return [Fraction(int(x.numerator), int(x.denominator)) for x in rep.to_list_flat()]
 
 
 def _column(entries: list[sp.Expr]) -> sp.Matrix:

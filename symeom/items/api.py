@@ -116,6 +116,10 @@ def requirement_text(bounds: tuple) -> str:
     return f"must lie in {left}{low}, {high}{right}"
 
 
+#: Each item class's ``(field name, converter)`` in declaration order, made once.
+_CONVERTERS: dict[type, list[tuple[str, Callable[[Any, str, str], Any]]]] = {}
+
+
 class Item(ABC):
     """Base class of every item (bodies, connectors, loads, inputs, outputs).
 
@@ -137,11 +141,13 @@ class Item(ABC):
     signal_naming: ClassVar[SignalNaming | None] = None
 
     def __post_init__(self) -> None:
-        for f in fields(self):  # type: ignore[arg-type]  # every concrete Item is a dataclass
-            convert = f.metadata.get("convert")
-            if convert is not None:
-                value = convert(getattr(self, f.name), self.name, f.name)
-                object.__setattr__(self, f.name, value)
+        converters = _CONVERTERS.get(type(self))
+        if converters is None:
+            converters = _CONVERTERS[type(self)] = [
+                (f.name, f.metadata["convert"]) for f in fields(self)  # type: ignore[arg-type]
+                if f.metadata.get("convert") is not None]
+        for name, convert in converters:
+            object.__setattr__(self, name, convert(getattr(self, name), self.name, name))
         self.check()
 
     def check(self) -> None:  # noqa: B027 (a hook: most items need no check)

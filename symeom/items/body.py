@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
 import sympy as sp
 
 from ..errors import InertiaError, ModelError
-from ._base import nonnegative
+from ._base import nonnegative, plain_floats, plain_fractions
 from ._geometry import skew
 from .api import Condition, Context, Contribution, Inertia, Item, SignalNaming
 from .fields import NONNEGATIVE, argument, option, scalar, text, vector3
@@ -87,18 +88,28 @@ class Body(Item):
         assumptions), an inertia matrix that is not positive semi-definite, and
         principal moments that violate the triangle inequality."""
         nonnegative(self.mass, self.name, "mass", InertiaError)
-        for axis, moment in zip("xyz", self.inertia, strict=True):
-            nonnegative(moment, self.name, f"inertia I{axis}{axis}", InertiaError,
-                        f"moment of inertia I{axis}{axis}")
-        entries = [*self.inertia, *self.products]
-        if not all(e.is_number for e in entries):
-            # with symbols only their assumptions can decide (a random point cannot: a
-            # product of inertia may be large next to the moments of the model's own values)
-            self._triangle_symbolic()
-            return
-        ixx, iyy, izz, ixy, iyz, izx = (float(e) for e in entries)
-        J = np.array([[ixx, -ixy, -izx], [-ixy, iyy, -iyz], [-izx, -iyz, izz]])
-        ev = np.linalg.eigvalsh(J)
+        moments, products = plain_floats(self.inertia), plain_floats(self.products)
+        if moments is None or products is None:  # read as SymPy numbers or expressions
+            for axis, moment in zip("xyz", self.inertia, strict=True):
+                nonnegative(moment, self.name, f"inertia I{axis}{axis}", InertiaError,
+                            f"moment of inertia I{axis}{axis}")
+            entries = [*self.inertia, *self.products]
+            if not all(e.is_number for e in entries):
+                # with symbols only their assumptions can decide (a random point cannot: a
+                # product of inertia may be large next to the model's own values)
+                self._triangle_symbolic()
+                return
+            moments, products = [float(e) for e in entries[:3]], [float(e) for e in entries[3:]]
+        for axis, moment in zip("xyz", moments, strict=True):
+            if moment < 0:
+                raise InertiaError(self.name, f"negative moment of inertia I{axis}{axis} "
+                                              f"{moment:.6g}")
+        ixx, iyy, izz, ixy, iyz, izx = (*moments, *products)
+        if ixy == iyz == izx == 0:  # principal axes: the moments are the eigenvalues
+            ev = np.array(sorted((ixx, iyy, izz)))
+        else:
+            ev = np.linalg.eigvalsh(np.array([[ixx, -ixy, -izx], [-ixy, iyy, -iyz],
+                                              [-izx, -iyz, izz]]))
         big = max(abs(ev).max(), 1e-300)
         if ev.min() < -1e-9 * big:
             raise InertiaError(
@@ -211,10 +222,22 @@ def thin_rod(name: str, ends: Any, mass: Any, **body: Any) -> Body:
     if isinstance(ends, str) or len(ends) != 2:
         raise ModelError(name, f"ends must be two points, got {ends!r}")
     p1, p2 = (vector3(p, name, "ends") for p in ends)
+    m = scalar(mass, name, "mass")
+    e1, e2 = plain_fractions(p1), plain_fractions(p2)
+    if e1 is not None and e2 is not None and isinstance(m, sp.Rational):
+        # numbers: the same exact arithmetic in Python fractions (SymPy's is slow)
+        Lf = [b - a for a, b in zip(e1, e2, strict=True)]
+        if not any(Lf):
+            raise ModelError(name, "the rod's two ends coincide (zero length)")
+        cf = Fraction(int(m.p), int(m.q)) / 12
+        LL = sum(x * x for x in Lf)
+        return Body(name, mass=mass, inertia=[cf * (LL - x * x) for x in Lf],
+                    products=[cf * Lf[0] * Lf[1], cf * Lf[1] * Lf[2], cf * Lf[2] * Lf[0]],
+                    location=[(a + b) / 2 for a, b in zip(e1, e2, strict=True)], **body)
     L = p2 - p1
     if all(sp.sympify(c).is_zero for c in L):
         raise ModelError(name, "the rod's two ends coincide (zero length)")
-    c = scalar(mass, name, "mass") / 12
+    c = m / 12
     inertia = [c * (L.dot(L) - L[k] ** 2) for k in range(3)]
     products = [c * L[0] * L[1], c * L[1] * L[2], c * L[2] * L[0]]
     return Body(name, mass=mass, inertia=inertia, products=products,

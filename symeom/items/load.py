@@ -81,7 +81,8 @@ def weight(body: Any, g: Any = 9.81) -> Load:
     """
     name = f"{body.name} weight"
     if isinstance(g, list | tuple | sp.MatrixBase) or (isinstance(g, np.ndarray) and g.ndim):
-        gvec = vector3(g, name, "g")
-    else:
-        gvec = sp.Matrix([0, 0, -scalar(g, name, "g")])
-    return Load(name, body, body.location, force=body.mass * gvec)
+        return Load(name, body, body.location, force=body.mass * vector3(g, name, "g"))
+    down = scalar(g, name, "g")
+    if isinstance(body.mass, sp.Rational) and isinstance(down, sp.Rational):  # numbers
+        return Load(name, body, body.location, force=(0, 0, -body.mass * down))
+    return Load(name, body, body.location, force=body.mass * sp.Matrix([0, 0, -down]))
