@@ -2,7 +2,7 @@
 
 Building an item's contributions as SymPy matrices costs most of a numeric
 derivation (a few hundred small matrix operations for a car).  For the common
-items -- bodies, rigid, flexible and nonholonomic points, springs, links,
+items -- bodies, rigid, flexible and nonholonomic points, springs, links, beams,
 actuators and sensors -- the float path computes the same rows, blocks and
 Hessians from the item's fields in NumPy, by the formulas of
 :mod:`symeom.items.api` and :mod:`symeom.items._geometry` (point rows,
@@ -361,9 +361,50 @@ def _load(item: Any, geo: _Geometry) -> list[FloatRecord]:
     return [rec]
 
 
-_TWINS = {"Body": _body, "Load": _load, "RigidPoint": _point_item, "FlexPoint": _point_item,
-          "NhPoint": _point_item, "Spring": _line_item, "Link": _line_item,
-          "Actuator": _line_item, "Sensor": _line_item}
+def _beam(item: Any, geo: _Geometry) -> list[FloatRecord]:
+    """:meth:`symeom.items.beam.Beam.contributions` in floats: eight elastic rows (per
+    end two transverse displacements and two rotations) and EoM's bending stiffness and
+    lumped mass."""
+    f = geo.f
+    p1, p2 = (_vec(p, f) for p in item.locations)
+    d = p2 - p1
+    L2 = float(d @ d)
+    if not np.any(d) or L2 < 1e-24:
+        raise Fallback  # the item's zero-length GeometryError
+    b1, b2 = item.bodies
+    if b1 == b2:
+        raise Fallback  # the item's error
+    length = L2 ** 0.5
+    unit = d / length
+    t = np.cross(unit, _vec(item.perp, f))
+    tn = float(np.linalg.norm(t))
+    if tn < 1e-12:
+        raise Fallback  # parallel (the item's GeometryError) or nearly so: exactly
+    t = t / tn
+    nu_t = np.vstack([-np.cross(unit, t), t])  # 2 x 3: the two transverse directions
+    blocks: dict[str, np.ndarray] = {}
+    for k, (b, loc) in enumerate(((b1, p1), (b2, p2))):
+        r = loc - geo.location(b)
+        blk = np.zeros((8, 6))
+        blk[4 * k : 4 * k + 2, :3] = nu_t
+        blk[4 * k : 4 * k + 2, 3:] = -nu_t @ _skew(r)
+        blk[4 * k + 2 : 4 * k + 4, 3:] = nu_t
+        blocks[b] = blk
+    ei1, ei2 = (float(f(e)) for e in item.stiffness)
+    g = 2 / length
+    Dm = np.array([[0, 0, 0, -1, 0, 0, 0, 1], [g, 0, 0, 1, -g, 0, 0, 1],
+                   [0, 0, -1, 0, 0, 0, 1, 0], [0, g, -1, 0, 0, -g, -1, 0]])
+    S = (Dm.T * np.array([ei1, 3 * ei1, ei2, 3 * ei2])) @ Dm / length
+    E = np.array([[6, 0, 0, length, 6, 0, 0, -length], [8, 0, 0, length, -8, 0, 0, length],
+                  [0, 6, -length, 0, 0, 6, length, 0], [0, 8, -length, 0, 0, -8, -length, 0]])
+    Mi = float(f(item.mass_per_length)) * length / 432 * (
+        (E.T * np.array([111 / 37, 1.0, 111 / 37, 1.0])) @ E)
+    return [FloatRecord("elastic", item, blocks, None, None, S, np.zeros((8, 8)), Mi)]
+
+
+_TWINS = {"Beam": _beam, "Body": _body, "Load": _load, "RigidPoint": _point_item,
+          "FlexPoint": _point_item, "NhPoint": _point_item, "Spring": _line_item,
+          "Link": _line_item, "Actuator": _line_item, "Sensor": _line_item}
 
 
 def twin_records(item: Any, geo: _Geometry) -> list[FloatRecord]:
