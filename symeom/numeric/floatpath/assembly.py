@@ -32,15 +32,19 @@ def as_float(m: Any) -> np.ndarray:
     if isinstance(m, float | int):
         return np.asarray(float(m))
     if isinstance(m, sp.MatrixBase):
-        out = np.zeros(m.shape)
         rep = getattr(m, "_rep", None)  # SymPy's DomainMatrix of a dense matrix: fast
         if rep is None:
             return np.array([float(e) for e in m], dtype=float).reshape(m.shape)
         K = rep.domain
-        plain = K.is_QQ or K.is_ZZ
+        if K.is_QQ or K.is_ZZ:  # the common case: rationals, read without SymPy numbers
+            return np.array([float(x) for x in rep.to_list_flat()],
+                            dtype=float).reshape(m.shape)
+        out = np.zeros(m.shape)
         for (i, j), x in rep.to_dok().items():
-            out[i, j] = float(x) if plain else _number(K.to_sympy(x))
+            out[i, j] = _number(K.to_sympy(x))
         return out
+    if isinstance(m, sp.Rational):
+        return np.asarray(m.p / m.q)  # correctly rounded, as float(m)
     return np.asarray(_number(m))
 
 

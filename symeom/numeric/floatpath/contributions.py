@@ -27,8 +27,9 @@ from typing import Any
 import numpy as np
 
 from ...items import GROUND
-from ...items._hessians import reference_body
+from ...items._hessians import Term, line_terms, point_kind, reference_body
 from ...items.points import rolling_without_axis
+from .hessians import float_point_terms
 
 __all__ = ["Fallback", "FloatRecord", "twin_records"]
 
@@ -68,22 +69,27 @@ class FloatRecord:
 
 
 class FloatHessian:
-    """An item's Hessian ``lam -> [(row body, column body, 6x6 float block)]`` built here
+    """An item's Hessian ``lam -> [Term]`` in floats, built here
     (:func:`.hessians.float_hessian` calls it as it is)."""
 
     float_blocks = True
 
-    def __init__(self, blocks: Callable[[np.ndarray, str], list[tuple[str, str, np.ndarray]]]):
-        self.blocks = blocks
+    def __init__(self, terms: Callable[[np.ndarray, str], list[Term]]):
+        self.terms = terms
 
-    def __call__(self, lam: np.ndarray, convention: str = "consistent"
-                 ) -> list[tuple[str, str, np.ndarray]]:
-        return self.blocks(lam, convention)
+    def __call__(self, lam: np.ndarray, convention: str = "consistent") -> list[Term]:
+        return self.terms(lam, convention)
 
 
 def _skew(v: Any) -> np.ndarray:
     x, y, z = v
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+def _cross(a: Any, b: Any) -> np.ndarray:
+    """``a x b`` of two 3-vectors (``np.cross`` costs ten times more at this size)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
 
 
 def _vec(m: Any, as_float: Callable[[Any], np.ndarray]) -> np.ndarray:
@@ -137,9 +143,9 @@ def _perpendicular_basis(unit: np.ndarray) -> np.ndarray:
     mags = list(np.abs(unit))
     e = np.zeros(3)
     e[mags.index(min(mags))] = 1.0
-    c = np.cross(e, unit)
+    c = _cross(e, unit)
     n1 = c / np.linalg.norm(c)
-    return np.column_stack([n1, np.cross(unit, n1)])
+    return np.column_stack([n1, _cross(unit, n1)])
 
 
 def _direction_rows(count: int, unit: Any) -> np.ndarray:
@@ -180,42 +186,16 @@ def _point_hessian(b1: str, b2: str, forces: int, moments: int, bf: np.ndarray, 
     rolling = bool(rolling_axis is not None and np.any(rolling_axis))
     b3_by = {c: reference_body(b1, b2, forces, moments, rolling, constraint, c)
              for c in ("eom", "consistent")}
+    kind = point_kind(rolling, moments, unit is not None)
+    outer = (np.outer(rolling_axis, rolling_axis) if kind == "rolling"
+             else np.outer(unit, unit) if kind == "hinge" else None)
 
-    def blocks(lam: np.ndarray, convention: str) -> list[tuple[str, str, np.ndarray]]:
-        if not np.any(lam):
-            return []
+    def terms(lam: np.ndarray, convention: str) -> list[Term]:
         b3 = b3_by["eom" if convention == "eom" else "consistent"]
-        ff = _skew(bf.T @ lam[:forces] if forces else np.zeros(3))
-        mmt = bm.T @ lam[forces:] if moments else np.zeros(3)
-        ff1, ff2 = _skew(radii[0]) @ ff, _skew(radii[1]) @ ff
-        out: list[tuple[str, str, np.ndarray]] = []
+        return float_point_terms(b1, b2, b3, bf, bm, radii[0], radii[1], forces, kind, outer,
+                                 lam)
 
-        def add(rb: str, rp: int, cb: str, cp: int, m: np.ndarray) -> None:
-            blk = np.zeros((6, 6))
-            blk[3 * rp : 3 * rp + 3, 3 * cp : 3 * cp + 3] = m
-            out.append((rb, cb, blk))
-
-        for rb, rp, cb, cp, m in ((b1, 0, b1, 1, -ff), (b1, 0, b3, 1, ff), (b2, 0, b2, 1, ff),
-                                  (b2, 0, b3, 1, -ff), (b1, 1, b1, 1, -ff1), (b1, 1, b3, 1, ff1),
-                                  (b2, 1, b2, 1, ff2), (b2, 1, b3, 1, -ff2), (b2, 1, b1, 0, -ff),
-                                  (b2, 1, b2, 0, ff), (b2, 1, b1, 1, ff1.T),
-                                  (b2, 1, b2, 1, -ff2.T)):
-            add(rb, rp, cb, cp, m)
-        if rolling:
-            f3 = -ff1.T @ np.outer(rolling_axis, rolling_axis)
-            for rb, cb, sgn in ((b1, b1, -1), (b1, b2, 1), (b2, b2, -1), (b2, b1, 1)):
-                add(rb, 1, cb, 1, sgn * f3)
-        elif moments == 2:
-            f3 = _skew(mmt) @ np.outer(unit, unit)
-            add(b1, 1, b1, 1, -f3)
-            add(b2, 1, b2, 1, f3)
-        elif moments == 1:
-            f3 = _skew(mmt) / 2
-            for rb, cb, s in ((b1, b1, -1), (b1, b2, 1), (b2, b2, 1), (b2, b1, -1)):
-                add(rb, 1, cb, 1, s * f3)
-        return out
-
-    return FloatHessian(blocks)
+    return FloatHessian(terms)
 
 
 def _line_hessian(b1: str, b2: str, unit: np.ndarray, radii: tuple, length: float
@@ -224,21 +204,11 @@ def _line_hessian(b1: str, b2: str, unit: np.ndarray, radii: tuple, length: floa
     t1 = np.hstack([-su, su @ _skew(radii[0])])
     t2 = np.hstack([su, -su @ _skew(radii[1])])
 
-    def blocks(lam: np.ndarray, convention: str) -> list[tuple[str, str, np.ndarray]]:
+    def terms(lam: np.ndarray, convention: str) -> list[Term]:
         P = float(lam[0])
-        if P == 0:
-            return []
-        c = P / length
-        out = [(a, b, c * ta.T @ tb) for (a, ta), (b, tb) in
-               (((b1, t1), (b1, t1)), ((b2, t2), (b2, t2)), ((b1, t1), (b2, t2)),
-                ((b2, t2), (b1, t1)))]
-        for b, t in ((b1, t1), (b2, t2)):
-            rot = np.zeros((6, 6))
-            rot[:, 3:] = -P * t.T
-            out.append((b, b, rot))
-        return out
+        return [] if P == 0 else line_terms(b1, b2, t1, t2, P, length)
 
-    return FloatHessian(blocks)
+    return FloatHessian(terms)
 
 
 def _point_item(item: Any, geo: _Geometry) -> list[FloatRecord]:
@@ -258,7 +228,7 @@ def _point_item(item: Any, geo: _Geometry) -> list[FloatRecord]:
         # a contact of a spinning body away from its spin axis: the item's own warning
         for b in item.bodies:
             w, r = geo.spin(b), loc - geo.location(b)
-            if np.abs(np.cross(w, r)).max() > 1e-12 * np.abs(w).max() * np.abs(r).max():
+            if np.abs(_cross(w, r)).max() > 1e-12 * np.abs(w).max() * np.abs(r).max():
                 rolling_without_axis(item.name, b)
                 break
     bf, bm = _direction_rows(forces, unit), _direction_rows(moments, unit)
@@ -319,7 +289,7 @@ def _steady_spin(J: np.ndarray, w: np.ndarray) -> bool:
     :meth:`symeom.items.body.Body._check` decides exactly."""
     size = max(float(np.abs(J).max()), 1e-300)
     n2 = float(w @ w)
-    if np.abs(np.cross(w, J @ w)).max() > 1e-12 * size * n2:
+    if np.abs(_cross(w, J @ w)).max() > 1e-12 * size * n2:
         return False
     P = np.eye(3) - np.outer(w, w) / n2
     across = P @ J @ P
@@ -356,7 +326,7 @@ def _load(item: Any, geo: _Geometry) -> list[FloatRecord]:
     own, frame = np.zeros((6, 6)), np.zeros((6, 6))
     own[:3, 3:], frame[:3, 3:] = -_skew(F), _skew(F)
     own[3:, 3:], frame[3:, 3:] = -t, t
-    rec = FloatRecord("load", item, mass=np.concatenate([F, Mo + np.cross(r, F)]))
+    rec = FloatRecord("load", item, mass=np.concatenate([F, Mo + _cross(r, F)]))
     rec.stiffness = ((item.body, item.body, own), (item.body, item.frame, frame))
     return [rec]
 
@@ -376,12 +346,12 @@ def _beam(item: Any, geo: _Geometry) -> list[FloatRecord]:
         raise Fallback  # the item's error
     length = L2 ** 0.5
     unit = d / length
-    t = np.cross(unit, _vec(item.perp, f))
+    t = _cross(unit, _vec(item.perp, f))
     tn = float(np.linalg.norm(t))
     if tn < 1e-12:
         raise Fallback  # parallel (the item's GeometryError) or nearly so: exactly
     t = t / tn
-    nu_t = np.vstack([-np.cross(unit, t), t])  # 2 x 3: the two transverse directions
+    nu_t = np.vstack([-_cross(unit, t), t])  # 2 x 3: the two transverse directions
     blocks: dict[str, np.ndarray] = {}
     for k, (b, loc) in enumerate(((b1, p1), (b2, p2))):
         r = loc - geo.location(b)

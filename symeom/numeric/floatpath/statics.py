@@ -63,21 +63,22 @@ class FloatStatics:
         nq = self.part.nq
         if not np.any(lam):
             return np.zeros((nq, nq)), 0.0
-        blocks = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float,
-                               self.fa.convention)
+        terms = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float,
+                              self.fa.convention)
         index = self._moving_index
         slot: dict[int, int] = {}
         placed = []
-        for rb, cb, blk in blocks:
+        for rb, r0, cb, c0, m in terms:
             i, j = index.get(rb), index.get(cb)
             if i is None or j is None:
                 continue  # ground, or a body the coordinates do not move
-            placed.append((slot.setdefault(i, len(slot)), slot.setdefault(j, len(slot)), blk))
+            placed.append((6 * slot.setdefault(i, len(slot)) + r0,
+                           6 * slot.setdefault(j, len(slot)) + c0, m))
         if not placed:
             return np.zeros((nq, nq)), 0.0
         H = np.zeros((6 * len(slot), 6 * len(slot)))
-        for a, b, blk in placed:
-            H[6 * a : 6 * a + 6, 6 * b : 6 * b + 6] += blk
+        for r, c, m in placed:
+            H[r : r + m.shape[0], c : c + m.shape[1]] += m
         Tb = np.vstack([self._body_T[i] for i in slot])
         t = float(np.abs(Tb).max())
         return Tb.T @ H @ Tb, t * float(np.abs(H).max()) * t
