@@ -183,30 +183,36 @@ def _point_rows(geo: _Geometry, bodies: tuple[str, str], points: tuple[np.ndarra
 def _point_hessian(b1: str, b2: str, forces: int, moments: int, bf: np.ndarray, bm: np.ndarray,
                    unit: Any, radii: tuple, rolling_axis: Any = None,
                    constraint: bool = False) -> FloatHessian:
-    rolling = bool(rolling_axis is not None and np.any(rolling_axis))
-    b3_by = {c: reference_body(b1, b2, forces, moments, rolling, constraint, c)
-             for c in ("eom", "consistent")}
-    kind = point_kind(rolling, moments, unit is not None)
-    outer = (np.outer(rolling_axis, rolling_axis) if kind == "rolling"
-             else np.outer(unit, unit) if kind == "hinge" else None)
+    prep: dict[str, Any] = {}  # made at the first call: most items carry no static force
 
     def terms(lam: np.ndarray, convention: str) -> list[Term]:
-        b3 = b3_by["eom" if convention == "eom" else "consistent"]
-        return float_point_terms(b1, b2, b3, bf, bm, radii[0], radii[1], forces, kind, outer,
-                                 lam)
+        if not prep:
+            rolling = bool(rolling_axis is not None and np.any(rolling_axis))
+            prep.update({c: reference_body(b1, b2, forces, moments, rolling, constraint, c)
+                         for c in ("eom", "consistent")})
+            prep["kind"] = kind = point_kind(rolling, moments, unit is not None)
+            prep["outer"] = (np.outer(rolling_axis, rolling_axis) if kind == "rolling"
+                             else np.outer(unit, unit) if kind == "hinge" else None)
+        b3 = prep["eom" if convention == "eom" else "consistent"]
+        return float_point_terms(b1, b2, b3, bf, bm, radii[0], radii[1], forces, prep["kind"],
+                                 prep["outer"], lam)
 
     return FloatHessian(terms)
 
 
 def _line_hessian(b1: str, b2: str, unit: np.ndarray, radii: tuple, length: float
                   ) -> FloatHessian:
-    su = _skew(unit)
-    t1 = np.hstack([-su, su @ _skew(radii[0])])
-    t2 = np.hstack([su, -su @ _skew(radii[1])])
+    prep: list[np.ndarray] = []  # t1, t2, made at the first call
 
     def terms(lam: np.ndarray, convention: str) -> list[Term]:
         P = float(lam[0])
-        return [] if P == 0 else line_terms(b1, b2, t1, t2, P, length)
+        if P == 0:
+            return []
+        if not prep:
+            su = _skew(unit)
+            prep.extend((np.hstack([-su, su @ _skew(radii[0])]),
+                         np.hstack([su, -su @ _skew(radii[1])])))
+        return line_terms(b1, b2, prep[0], prep[1], P, length)
 
     return FloatHessian(terms)
 

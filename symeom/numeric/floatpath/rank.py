@@ -20,6 +20,7 @@ path chooses the same coordinates.
 from __future__ import annotations
 
 import numpy as np
+from scipy.linalg.lapack import dgeqrf as _dgeqrf
 
 __all__ = ["RTOL", "equilibrated", "independent_rows", "is_negligible", "pivot_columns", "rank"]
 
@@ -52,7 +53,7 @@ def pivot_columns(a: np.ndarray, order: list[int] | None = None) -> list[int]:
     tol = RTOL * np.linalg.norm(a, axis=0)
     chosen: list[int] = []
     while pending and len(chosen) < m:
-        d = np.abs(np.diagonal(np.linalg.qr(a[:, chosen + pending], mode="r")))[len(chosen):]
+        d = np.abs(np.diagonal(_r_factor(a[:, chosen + pending])))[len(chosen):]
         bad = np.flatnonzero(d <= tol[pending[: d.size]])
         if not bad.size:
             chosen += pending[: d.size]
@@ -60,6 +61,16 @@ def pivot_columns(a: np.ndarray, order: list[int] | None = None) -> list[int]:
         chosen += pending[: bad[0]]
         pending = pending[bad[0] + 1 :]
     return chosen
+
+
+def _r_factor(a: np.ndarray) -> np.ndarray:
+    """``R`` of the Householder QR of ``a`` (below the diagonal: the reflectors), from
+    LAPACK's ``dgeqrf`` directly: ``numpy.linalg.qr(a, mode="r")`` makes the same call
+    with ten times the overhead, which the many small matrices here pay."""
+    qr, _, _, info = _dgeqrf(a)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"dgeqrf failed (info {info})")
+    return qr
 
 
 def independent_rows(a: np.ndarray) -> tuple[list[int], list[int]]:
