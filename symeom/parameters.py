@@ -108,17 +108,32 @@ def exact_ratio(number: float) -> tuple[int, int]:
         g = math.gcd(p, q)
         return p // g, q // g
     x = abs(number)
-    tol = Fraction(FLOAT_ULPS * math.ulp(x))
-    exact = Fraction(x)
-    lo, hi = exact - tol, exact + tol
-    if lo <= 0:
-        p, q = exact.numerator, exact.denominator
+    n, d = x.as_integer_ratio()  # exact: d and the ulp's denominator are powers of two
+    tn, td = (FLOAT_ULPS * math.ulp(x)).as_integer_ratio()
+    D = max(d, td)
+    n, tn = n * (D // d), tn * (D // td)
+    if n - tn <= 0:
+        p, q = x.as_integer_ratio()
     else:
-        p, q = _simplest_between(lo.numerator, lo.denominator, hi.numerator, hi.denominator)
-    short = Fraction(text.lstrip("-"))
-    if short.denominator < q:
-        p, q = short.numerator, short.denominator
+        p, q = _simplest_between(n - tn, D, n + tn, D)
+    sp_, sq = _decimal_ratio(text.lstrip("-"))
+    if sq < q:
+        p, q = sp_, sq
     return (-p if number < 0 else p), q
+
+
+def _decimal_ratio(text: str) -> tuple[int, int]:
+    """``(p, q)`` in lowest terms of a decimal in ``repr`` form (``"1.5e-07"``, ``"12.25"``)."""
+    mantissa, _, exponent = text.partition("e")
+    whole, _, frac = mantissa.partition(".")
+    p, q = int(whole + frac), 10 ** len(frac)
+    e = int(exponent) if exponent else 0
+    if e >= 0:
+        p *= 10 ** e
+    else:
+        q *= 10 ** -e
+    g = math.gcd(p, q)
+    return p // g, q // g
 
 
 def exact_floats(expr: sp.Expr) -> sp.Expr:
