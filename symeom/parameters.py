@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import random
+import re
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from decimal import Decimal
@@ -339,6 +340,10 @@ class ParameterSet(Mapping):
         return out
 
 
+_PLAIN_NAME = re.compile(r"[A-Za-z0-9_ .\-]*")
+_TO_UNDERSCORE = str.maketrans(" -.", "___")
+
+
 def signal_name(name: str) -> str:
     """A python-control friendly signal name: no spaces, dots or LaTeX.
 
@@ -347,13 +352,16 @@ def signal_name(name: str) -> str:
     leading/trailing ones go (``"front wheel"`` and ``"front-wheel"`` both give
     ``"front_wheel"``, which is why :meth:`System.add` refuses such pairs).
     """
-    out = []
-    for ch in name:
-        if ch.isalnum() or ch == "_":
-            out.append(ch)
-        elif ch in " -.":
-            out.append("_")
-    s = "".join(out).strip("_")
+    if _PLAIN_NAME.fullmatch(name):  # ASCII letters, digits and separators: the common case
+        s = name.translate(_TO_UNDERSCORE).strip("_")
+    else:
+        out = []
+        for ch in name:
+            if ch.isalnum() or ch == "_":
+                out.append(ch)
+            elif ch in " -.":
+                out.append("_")
+        s = "".join(out).strip("_")
     while "__" in s:
         s = s.replace("__", "_")
     return s or "signal"

@@ -161,6 +161,9 @@ class _TwinPlaced:
     name: str
 
 
+#: The exact assembly's per-body matrices, unused here (the arrays below hold them).
+_Z66, _Z61 = sp.ImmutableDenseMatrix.zeros(6, 6), sp.ImmutableDenseMatrix.zeros(6, 1)
+
 _KINDS = {"constraint": "constraints", "nonholonomic": "nonholonomic", "elastic": "elastic",
           "input": "inputs", "output": "outputs"}
 
@@ -182,8 +185,7 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
     bodies = system.bodies
     nb = len(bodies)
     n = 6 * nb
-    z6 = sp.zeros(6, 6)
-    asm = Assembly(system, bodies, [z6] * nb, [z6] * nb, [z6] * nb, [sp.zeros(6, 1)] * nb)
+    asm = Assembly(system, bodies, [_Z66] * nb, [_Z66] * nb, [_Z66] * nb, [_Z61] * nb)
     ctx = Context(bodies)
     geo = geometry(bodies, as_float, ctx)
     mass, damping, stiffness = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))

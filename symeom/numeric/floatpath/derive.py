@@ -26,7 +26,7 @@ from ...errors import (
     UnderconstrainedError,
 )
 from ...symbolic.assembly import signal_name
-from ...symbolic.derivation import CONVENTIONS, _body_of, _speed_symbol, _unit_of
+from ...symbolic.derivation import CONVENTIONS, _body_of, _unit_of
 from ...symbolic.massless import refuse_all_massless
 from ...symbolic.nominal import describe_motion, follows_constraints, nominal_motion_error
 from ...symbolic.reduction import CoordinateSpec, default_preference, redundancy_message
@@ -163,7 +163,8 @@ def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] 
         M=M, C=C, K=K, F=F, G=G, R=R, S=S, Cq=Cq, Cv=Cv, Ca=Ca, D=Dm,
         input_units=[a.record.units for a in fa.inputs],
         output_units=[s.record.units for s in fa.outputs],
-        coordinate_units=[_unit_of(c) for c in q_names], speed=_speed_symbol(asm),
+        coordinate_units=[_unit_of(c) for c in q_names],
+        speed=None,  # the speed symbol of the exact path: here every velocity is a number
         system=system, statics=statics)
 
 

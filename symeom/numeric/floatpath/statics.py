@@ -30,7 +30,7 @@ import numpy as np
 from ...errors import StaticEquilibriumError
 from .assembly import as_float
 from .hessians import float_hessian
-from .rank import independent_rows, rank
+from .rank import column_norms, independent_rows, rank
 
 __all__ = ["FloatStatics"]
 
@@ -134,7 +134,7 @@ class FloatStatics:
         # left-right cancellation) is noise of that size relative to the Cauchy-Schwarz
         # bound |T_i| |row_j|.  Left in, the rank tests below (which equilibrate rows)
         # would count such a row as independent and solve on noise.
-        t_norm = np.linalg.norm(T, axis=0)
+        t_norm = column_norms(T)
         if unknown:
             r_norm = np.array([np.linalg.norm(it.rows[r]) for it, r in unknown])
             A[np.abs(A) <= NOISE * np.outer(t_norm, r_norm)] = 0.0
