@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import sympy as sp
 
@@ -77,12 +79,28 @@ class Beam(Item):
             from ..errors import ModelError
 
             raise ModelError(self.name, f"connects body '{self.bodies[0]}' to itself")
-        Dm = sp.Matrix([[0, 0, 0, -1, 0, 0, 0, 1], [2 / l, 0, 0, 1, -2 / l, 0, 0, 1],
-                        [0, 0, -1, 0, 0, 0, 1, 0], [0, 2 / l, -1, 0, 0, -2 / l, -1, 0]])
         ei1, ei2 = self.stiffness
-        S = (Dm.T * sp.diag(ei1, 3 * ei1, ei2, 3 * ei2) * Dm) / l
-        E = sp.Matrix([[6, 0, 0, l, 6, 0, 0, -l], [8, 0, 0, l, -8, 0, 0, l],
-                       [0, 6, -l, 0, 0, 6, l, 0], [0, 8, -l, 0, 0, -8, -l, 0]])
-        Mi = self.mass_per_length * l / 432 * (E.T * sp.diag(sp.Rational(111, 37), 1,
-                                                              sp.Rational(111, 37), 1) * E)
+        S, Mi = bending_matrices(l, ei1, ei2, self.mass_per_length, sp.Matrix, sp.diag,
+                                 sp.Rational(111, 37))
         return [Elastic(self, Rows(tuple(blocks), 8, None), S, sp.zeros(8, 8), Mi)]
+
+
+def bending_matrices(l: Any, ei1: Any, ei2: Any, mass_per_length: Any,
+                     matrix: Callable[[list], Any], diag: Callable[..., Any], ratio: Any
+                     ) -> tuple[Any, Any]:
+    """A beam's 8x8 stiffness and lumped mass in its eight rows (EoM's line_bend_jacobian
+    and consistent-mass weights), written once for SymPy and NumPy.
+
+    ``S = (1/l) D^T diag(EI1, 3 EI1, EI2, 3 EI2) D`` relates the rows to the relative
+    rotations and the shear/curvature modes of the two bending planes; the mass per
+    length [kg/m] is lumped as ``(m' l / 432) E^T diag(w, 1, w, 1) E`` with EoM's weight
+    ``w = ratio = 111/37``.  ``matrix``/``diag`` build a matrix from rows / a diagonal one
+    (``sympy.Matrix``/``sympy.diag``, or NumPy's); ``l`` the length [m], ``EI`` [N m^2].
+    """
+    Dm = matrix([[0, 0, 0, -1, 0, 0, 0, 1], [2 / l, 0, 0, 1, -2 / l, 0, 0, 1],
+                 [0, 0, -1, 0, 0, 0, 1, 0], [0, 2 / l, -1, 0, 0, -2 / l, -1, 0]])
+    S = (Dm.T @ diag(ei1, 3 * ei1, ei2, 3 * ei2) @ Dm) / l
+    E = matrix([[6, 0, 0, l, 6, 0, 0, -l], [8, 0, 0, l, -8, 0, 0, l],
+                [0, 6, -l, 0, 0, 6, l, 0], [0, 8, -l, 0, 0, -8, -l, 0]])
+    Mi = mass_per_length * l / 432 * (E.T @ diag(ratio, 1, ratio, 1) @ E)
+    return S, Mi

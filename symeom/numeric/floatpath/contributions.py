@@ -28,6 +28,7 @@ import numpy as np
 
 from ...items import GROUND
 from ...items._hessians import Term, line_terms, point_kind, reference_body
+from ...items.beam import bending_matrices
 from ...items.points import rolling_without_axis
 from .hessians import float_point_terms
 
@@ -340,7 +341,7 @@ def _load(item: Any, geo: _Geometry) -> list[FloatRecord]:
 def _beam(item: Any, geo: _Geometry) -> list[FloatRecord]:
     """:meth:`symeom.items.beam.Beam.contributions` in floats: eight elastic rows (per
     end two transverse displacements and two rotations) and EoM's bending stiffness and
-    lumped mass."""
+    lumped mass (:func:`~symeom.items.beam.bending_matrices`, shared with the item)."""
     f = geo.f
     p1, p2 = (_vec(p, f) for p in item.locations)
     d = p2 - p1
@@ -367,14 +368,9 @@ def _beam(item: Any, geo: _Geometry) -> list[FloatRecord]:
         blk[4 * k + 2 : 4 * k + 4, 3:] = nu_t
         blocks[b] = blk
     ei1, ei2 = (float(f(e)) for e in item.stiffness)
-    g = 2 / length
-    Dm = np.array([[0, 0, 0, -1, 0, 0, 0, 1], [g, 0, 0, 1, -g, 0, 0, 1],
-                   [0, 0, -1, 0, 0, 0, 1, 0], [0, g, -1, 0, 0, -g, -1, 0]])
-    S = (Dm.T * np.array([ei1, 3 * ei1, ei2, 3 * ei2])) @ Dm / length
-    E = np.array([[6, 0, 0, length, 6, 0, 0, -length], [8, 0, 0, length, -8, 0, 0, length],
-                  [0, 6, -length, 0, 0, 6, length, 0], [0, 8, -length, 0, 0, -8, -length, 0]])
-    Mi = float(f(item.mass_per_length)) * length / 432 * (
-        (E.T * np.array([111 / 37, 1.0, 111 / 37, 1.0])) @ E)
+    S, Mi = bending_matrices(length, ei1, ei2, float(f(item.mass_per_length)),
+                             lambda rows: np.array(rows, dtype=float),
+                             lambda *d: np.diag(np.array(d, dtype=float)), 111 / 37)
     return [FloatRecord("elastic", item, blocks, None, None, S, np.zeros((8, 8)), Mi)]
 
 
