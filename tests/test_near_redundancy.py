@@ -5,7 +5,7 @@ parallel, whose directions come from hard points rounded to 6 digits, are
 exactly independent: decided exactly, they lock the motion they were meant to
 allow.  symeom refuses them, naming the constraints, unless the system declares
 ``redundant_constraints="least_norm"`` (the model means redundant constraints),
-which takes rows redundant to within 1e-6 as redundant.
+which takes rows redundant to within 1e-4 as redundant.
 
 References, derived here: a body hinged at its centre of mass about a unit
 axis ``n``, held by a torsion spring ``k_r`` on all three rotations, has the one
@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 import symeom
-from symeom import Body, FlexPoint, RigidPoint, System
+from symeom import Body, FlexPoint, NhPoint, RigidPoint, System
 from symeom.errors import ModelWarning, RedundantConstraintError
 
 N = np.array([2.0, 3.0, 6.0]) / 7.0  # a rational unit axis, oblique to every plane
@@ -155,3 +155,128 @@ def test_float_path_refuses_and_accepts_alike():
         exact = symeom.derive(four_bar(rounded=False))
     np.testing.assert_allclose(rounded.compile().eigenvalues(), exact.compile().eigenvalues(),
                                rtol=1e-4)
+
+
+def z_door(redundant: str = "error") -> System:
+    """The door hinged about the global z axis: the upper bearing's axis tilted by 1e-6 rad
+    (about x) as rounding leaves it.  Exactly it is locked; as meant it turns about z with
+    the torsion spring: +-j sqrt(k_r / J_zz) = +-j sqrt(50 / 4)."""
+    s = System("z_door", redundant_constraints=redundant)
+    s.add(Body("door", mass=10, inertia=(2, 3, 4)))
+    tilt = 1e-6
+    for name, at, axis in (("lower bearing", (0, 0, 0), (0, 0, 1)),
+                           ("upper bearing", (0, 0, 0.4), (0, np.sin(tilt), np.cos(tilt)))):
+        s.add(RigidPoint(name, ("door", "ground"), at, forces=3, moments=2, axis=axis))
+    s.add(FlexPoint("torsion", ("door", "ground"), (0, 0, 0), forces=0, moments=3,
+                    stiffness=(0, 50)))
+    return s
+
+
+def test_a_rounded_hinge_about_a_global_axis_is_found():
+    """The yaw column of the hinge about z holds only the 1e-6 of the tilt: scaled column
+    by column it would look like an independent motion (and the door was locked, 'no
+    degree of freedom'); the rule scales rotations together and so sees it."""
+    for derive in (symeom.derive, symeom.derive_numeric):
+        with pytest.raises(RedundantConstraintError,
+                           match=r"nearly redundant constraints: 'lower bearing', "
+                                 r"'upper bearing'"):
+            derive(z_door())
+        with pytest.warns(ModelWarning, match="to within rounding"):
+            eqs = derive(z_door("least_norm"))
+        assert eqs.coordinates == ["door_yaw"]
+        w = np.sqrt(50 / 4)
+        np.testing.assert_allclose(np.sort(eqs.compile().eigenvalues().imag), [-w, w],
+                                   rtol=1e-9)
+
+
+# velocity (nonholonomic) constraints: knife edges on a cart
+M_CART, IZ, A, KX, KY, KT = 2.0, 0.5, 0.4, 8.0, 3.0, 5.0
+
+
+def cart(second: str | None, angle: float = 0.0, redundant: str = "error") -> System:
+    """A cart (m = 2 kg, J_zz = 0.5 kg m^2) held in the ground plane (z, roll, pitch), on
+    springs k_x = 8 N/m, k_y = 3 N/m and k_t = 5 N m/rad at its centre (the origin), with a
+    knife edge at P = (a, 0, 0), a = 0.4 m, that stops the velocity of P along y.
+    ``second``: "edge" adds a second knife edge at P stopping the velocity along
+    (-sin angle, cos angle, 0); "guide" a RigidPoint holding P's displacement along it."""
+    s = System("cart", redundant_constraints=redundant)
+    s.add(Body("cart", mass=M_CART, inertia=(1, 1, IZ)))
+    s.add(RigidPoint("plane", ("cart", "ground"), (0, 0, 0), forces=1, moments=2,
+                     axis=(0, 0, 1)))
+    for name, axis, k in (("k_x", (1, 0, 0), KX), ("k_y", (0, 1, 0), KY)):
+        s.add(FlexPoint(name, ("cart", "ground"), (0, 0, 0), forces=1, moments=0, axis=axis,
+                        stiffness=(k, 0)))
+    s.add(FlexPoint("k_t", ("cart", "ground"), (0, 0, 0), forces=0, moments=1, axis=(0, 0, 1),
+                    stiffness=(0, KT)))
+    s.add(NhPoint("front edge", ("cart", "ground"), (A, 0, 0), forces=1, moments=0,
+                  axis=(0, 1, 0)))
+    axis = (-np.sin(angle), np.cos(angle), 0)
+    if second == "edge":
+        s.add(NhPoint("rear edge", ("cart", "ground"), (A, 0, 0), forces=1, moments=0,
+                      axis=axis))
+    elif second == "guide":
+        s.add(RigidPoint("guide", ("cart", "ground"), (A, 0, 0), forces=1, moments=0,
+                         axis=axis))
+    return s
+
+
+def _yaw_about_p() -> float:
+    """The cart turning about P (x fixed, y = -a psi): J_P psi'' = -(k_t + a^2 k_y) psi with
+    J_P = J_zz + m a^2, so +-j sqrt((k_t + a^2 k_y) / (J_zz + m a^2))."""
+    return float(np.sqrt((KT + A**2 * KY) / (IZ + M_CART * A**2)))
+
+
+def _roots(eqs: object) -> np.ndarray:
+    return np.sort_complex(eqs.compile().eigenvalues())  # type: ignore[attr-defined]
+
+
+def test_one_knife_edge_keeps_the_cart_s_longitudinal_and_yaw_freedom():
+    """The velocity of P along y is -a psi' + y' = 0 (y' = -a psi'), x is free: states
+    x, y, psi and the speeds x', psi'.  m x'' = -k_x x gives +-j sqrt(k_x/m) = +-2j; the
+    yaw about P gives +-j sqrt((k_t + a^2 k_y)/(J_zz + m a^2)); y + a psi is constant
+    (one zero root)."""
+    w = _yaw_about_p()
+    expected = np.sort_complex(np.array([0, 2j, -2j, 1j * w, -1j * w]))
+    for derive in (symeom.derive, symeom.derive_numeric):
+        eqs = derive(cart(None))
+        assert len(eqs.speeds) == 2
+        np.testing.assert_allclose(_roots(eqs), expected, atol=1e-9)
+
+
+def test_knife_edges_a_rounding_apart_are_refused_naming_both():
+    """Two knife edges at P whose directions differ by 1e-7 rad are, exactly, independent:
+    they would stop P in x too (the cart loses its longitudinal motion, the +-2j pair).
+    Refused by both paths with the holonomic rule's message; declared redundant, the
+    second is left out and the cart is on one knife edge again."""
+    w = _yaw_about_p()
+    one_edge = np.sort_complex(np.array([0, 2j, -2j, 1j * w, -1j * w]))
+    for derive in (symeom.derive, symeom.derive_numeric):
+        with pytest.raises(RedundantConstraintError,
+                           match=r"nearly redundant constraints: 'front edge', 'rear edge' are "
+                                 r"independent only by .*remove 1 degree\(s\) of freedom"):
+            derive(cart("edge", 1e-7))
+        with pytest.warns(ModelWarning, match=r"nearly redundant nonholonomic constraints "
+                                              r".*'front edge', 'rear edge'.*left out"):
+            eqs = derive(cart("edge", 1e-7, redundant="least_norm"))
+        np.testing.assert_allclose(_roots(eqs), one_edge, atol=1e-6)
+
+
+def test_knife_edges_at_a_clear_angle_pivot_the_cart_about_their_point():
+    """At 30 degrees the two knife edges stop P in the plane (x' = 0, y' = -a psi'): one
+    speed, the cart turns about P.  Roots: 0 (x stays), 0 (y + a psi stays) and
+    +-j sqrt((k_t + a^2 k_y)/(J_zz + m a^2))."""
+    w = _yaw_about_p()
+    expected = np.sort_complex(np.array([0, 0, 1j * w, -1j * w]))
+    for derive in (symeom.derive, symeom.derive_numeric):
+        eqs = derive(cart("edge", np.pi / 6))
+        assert len(eqs.speeds) == 1
+        np.testing.assert_allclose(_roots(eqs), expected, atol=1e-9)
+
+
+def test_a_knife_edge_nearly_along_a_guide_is_refused():
+    """A knife edge 1e-7 rad from a holonomic guide at the same point repeats it to within
+    rounding (it would stop x as well): refused naming both, in both paths."""
+    for derive in (symeom.derive, symeom.derive_numeric):
+        with pytest.raises(RedundantConstraintError,
+                           match=r"nearly redundant constraints: 'guide', 'front edge'"):
+            derive(cart("guide", 1e-7))

@@ -43,6 +43,7 @@ from .generic import GenericMatrix
 from .lag import append_lag_states, lag_force_columns, lag_set
 from .linalg import Field, product, solve_exact
 from .massless import eliminate_massless
+from .near_redundancy import exact_velocity_rows, velocity_near_redundancy
 from .nominal import check_nominal_motion
 from .preload import Statics
 from .reduced import ReducedEquations
@@ -159,8 +160,8 @@ def derive(
         check_mass(eqs.M, [v[: -len("_dot")] for v in eqs.speeds], body_of, massless)
     else:
         check_mass(full.M, full.coordinates, body_of, massless)
-        eqs = _nonholonomic(system, asm, part, full, speeds, convention) if asm.nonholonomic \
-            else full
+        eqs = _nonholonomic(system, asm, part, full, speeds, convention, dropped) \
+            if asm.nonholonomic else full
     # outputs, read in all coordinates q_all = P q (+ H u), q' = R q + S v (+ Fq u)
     out = _outputs(asm, part, eqs.R, eqs.S, convention, lags.channels, eqs.Fq,
                    eqs.P if eqs.condensed else None, eqs.H)
@@ -215,9 +216,10 @@ def _check_speeds(speeds: Sequence[CoordinateSpec] | None, q_names: list[str],
 
 
 def _nonholonomic(system: System, asm: Assembly, part: Partition, eqs: ReducedEquations,
-                  speeds: Sequence[CoordinateSpec] | None, convention: str) -> ReducedEquations:
+                  speeds: Sequence[CoordinateSpec] | None, convention: str, dropped: list,
+                  ) -> ReducedEquations:
     """Independent speeds ``v`` (``q' = R q + S v``) and the holonomic equations ``eqs``
-    written in them."""
+    written in them (``dropped``: the holonomic rows left out as redundant)."""
     nq = part.nq
     nh = [part.rows(c.blocks, c.nrows) for c in asm.nonholonomic]
     A_nh = sp.Matrix.vstack(*[r.dense(nq) for r in nh])
@@ -227,7 +229,9 @@ def _nonholonomic(system: System, asm: Assembly, part: Partition, eqs: ReducedEq
     for c in asm.nonholonomic:
         owners.append((c, r, c.nrows))
         r += c.nrows
-    A_nh, B_nh = _independent_nonholonomic(system, A_nh, B_nh, owners)
+    A_nh, B_nh, keep = _independent_nonholonomic(system, A_nh, B_nh, owners)
+    stay = velocity_near_redundancy(system, *exact_velocity_rows(asm, dropped, keep))
+    A_nh, B_nh = A_nh.extract(stay, list(range(nq))), B_nh.extract(stay, list(range(nq)))
     qdot = [f"{q}_dot" for q in eqs.coordinates]
     S, v_names = partition_dense(A_nh, qdot, list(range(nq)), speeds, what="speed")
     # small dense algebra over the q, all in one field (converted once)
@@ -427,8 +431,8 @@ def _outputs(asm: Assembly, part: Partition, R: sp.Matrix, S: sp.Matrix, convent
 
 
 def _independent_nonholonomic(system: System, A_nh: sp.Matrix, B_nh: sp.Matrix,
-                              owners: list) -> tuple[sp.Matrix, sp.Matrix]:
-    """The nonholonomic rows, in ``q``, without those that repeat others.
+                              owners: list) -> tuple[sp.Matrix, sp.Matrix, list[int]]:
+    """The nonholonomic rows, in ``q``, without those that repeat others, and those kept.
 
     Repeated rows are refused, unless the system declares redundant constraints
     (``redundant_constraints="least_norm"``): a velocity constraint carries no static
@@ -436,10 +440,10 @@ def _independent_nonholonomic(system: System, A_nh: sp.Matrix, B_nh: sp.Matrix,
     """
     if system.redundant_constraints != "least_norm":
         check_independent(A_nh, owners, "constraints")
-        return A_nh, B_nh
+        return A_nh, B_nh, list(range(A_nh.rows))
     keep, drop = GenericMatrix(A_nh).independent_rows()
     if not drop:
-        return A_nh, B_nh
+        return A_nh, B_nh, keep
     names = []
     for con, r0, n in owners:
         if any(r0 <= r < r0 + n for r in drop) and con.name not in names:
@@ -450,7 +454,7 @@ def _independent_nonholonomic(system: System, A_nh: sp.Matrix, B_nh: sp.Matrix,
         f"what the others impose ({len(drop)} dependent row(s)); left out",
         ModelWarning, stacklevel=3)
     cols = list(range(A_nh.cols))
-    return A_nh.extract(keep, cols), B_nh.extract(keep, cols)
+    return A_nh.extract(keep, cols), B_nh.extract(keep, cols), keep
 
 
 def _nh_solve_map(A_nh: sp.Matrix, qdot: list[str], v_names: list[str]) -> sp.Matrix:

@@ -28,6 +28,7 @@ from ...errors import (
 from ...symbolic.assembly import signal_name
 from ...symbolic.derivation import CONVENTIONS, _body_of, _speed_symbol, _unit_of
 from ...symbolic.massless import refuse_all_massless
+from ...symbolic.near_redundancy import velocity_near_redundancy
 from ...symbolic.nominal import describe_motion, follows_constraints, nominal_motion_error
 from ...symbolic.reduction import CoordinateSpec, default_preference, redundancy_message
 from .assembly import FloatAssembly, NotANumber, as_float, float_assembly
@@ -151,7 +152,7 @@ def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] 
         _check_mass(M, q_names, body_of, massless)
         if fa.nonholonomic:
             R, S, v_names, M, C, K, F, G = _nonholonomic(system, fa, T, q_names, speeds,
-                                                         M, C, K, F, G)
+                                                         M, C, K, F, G, dropped)
         else:
             R, S = np.zeros((nq, nq)), np.eye(nq)
             v_names = [f"{q}_dot" for q in q_names]
@@ -208,8 +209,10 @@ def _outputs(fa: FloatAssembly, T: np.ndarray, R: np.ndarray, S: np.ndarray
 
 def _nonholonomic(system: Any, fa: FloatAssembly, T: np.ndarray, q_names: list[str],
                   speeds: Sequence[CoordinateSpec] | None, M: np.ndarray, C: np.ndarray,
-                  K: np.ndarray, F: np.ndarray, G: np.ndarray) -> tuple[Any, ...]:
-    """``R, S, v_names`` of the independent speeds and the equations in them."""
+                  K: np.ndarray, F: np.ndarray, G: np.ndarray, dropped: list
+                  ) -> tuple[Any, ...]:
+    """``R, S, v_names`` of the independent speeds and the equations in them (``dropped``:
+    the holonomic rows left out as redundant, (placed, row) pairs)."""
     A = np.vstack([it.rows @ T for it in fa.nonholonomic])
     B = np.vstack([(it.vrows @ T) if it.vrows is not None else np.zeros((it.rows.shape[0],
                                                                           T.shape[1]))
@@ -233,6 +236,17 @@ def _nonholonomic(system: Any, fa: FloatAssembly, T: np.ndarray, q_names: list[s
             f"what the others impose ({len(drop)} dependent row(s)); left out",
             ModelWarning, stacklevel=3)
         A, B = A[keep], B[keep]
+    # rows independent only to within rounding: the exact path's rule, over the body
+    # coordinates beside the independent holonomic rows
+    skip = {(id(p), r) for p, r in dropped}
+    held = [(c.placed, r) for c in fa.constraints for r in range(c.rows.shape[0])]
+    H = np.vstack([c.rows for c in fa.constraints] or [np.zeros((0, T.shape[0]))])
+    kept = [i for i, (p, r) in enumerate(held) if (id(p), r) not in skip]
+    V = np.vstack([it.rows for it in fa.nonholonomic])[keep]
+    moving = [(it.placed, r) for it in fa.nonholonomic for r in range(it.rows.shape[0])]
+    stay = velocity_near_redundancy(system, H[kept], V, [held[i] for i in kept]
+                                    + [moving[i] for i in keep])
+    A, B = A[stay], B[stay]
     qdot = [f"{q}_dot" for q in q_names]
     S, v_names = select_speeds(A, qdot, speeds)
     nq = len(q_names)
