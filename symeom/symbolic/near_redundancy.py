@@ -43,7 +43,8 @@ __all__ = ["NEAR_RTOL", "NearRedundancy", "exact_velocity_rows", "near_dependent
 #: Singular values below this fraction of the largest mark near redundancy.  Hard points
 #: rounded to 1 um (0.01 mm) over bearings 0.1 m apart tilt an axis by up to 1e-5 (1e-4);
 #: the most ill-conditioned model of the suite (EoM's full car with a-arms and pushrods)
-#: has 3.6e-3, and a linkage within 1e-4 of a singular position has motion ratios of 1e4.
+#: has 2.7e-3 (the bicycles with their velocity rows 0.03 or more), and a linkage within
+#: 1e-4 of a singular position has motion ratios of 1e4.
 NEAR_RTOL = 1e-4
 
 
