@@ -8,7 +8,8 @@ item, the field and the value.  One kind of condition per test: positive
 (a triangle's thickness and modulus, a wing's span and chord), a range (a
 Poisson ratio in (-1, 0.5]), not negative (a body's mass, a beam's mass per
 length, an air density), an inertia matrix positive semi-definite and its
-principal moments within the triangle inequality.
+principal moments within the triangle inequality, a wing's indicial exponent
+positive and the sum of its amplitudes in [0, 1].
 
 Good values must give the roots they gave before: each model is compared with
 a hand derivation (written in the test's docstring) or with the same model built
@@ -29,7 +30,18 @@ import pytest
 import sympy as sp
 
 import symeom
-from symeom import Beam, Body, FlexPoint, Parameter, RigidPoint, System, Triangle3
+from symeom import (
+    Beam,
+    Body,
+    FlexPoint,
+    IndicialFunction,
+    Parameter,
+    RigidPoint,
+    Spring,
+    System,
+    Triangle3,
+    Wing,
+)
 from symeom.errors import BadPointsWarning, InertiaError, MaterialError, ModelError
 from symeom.numeric import write_module
 
@@ -235,6 +247,70 @@ def test_wing_span_chord_and_air_density(tmp_path):
         u = np.linspace(5.0, 40.0, 8)
         np.testing.assert_allclose(model.eigenvalues(V=u, span=1.5, chord=0.3, rho=1.1),
                                    numeric.eigenvalues(V=u), rtol=1e-12)
+
+
+def plunging_plate(amplitude, exponent) -> System:
+    """A plate (m = 10 kg) on a plunge spring k = 1000 N/m at U = 20 m/s, its wing (span 1,
+    chord 0.5 m, rho = 1.2, CZw = -2 pi, no apparent mass) lagged by the one-term indicial
+    function phi(s) = 1 - A exp(-b s)."""
+    s = System("plunge", [Parameter("A1", 0.5), Parameter("b1", 0.3)])
+    body = s.add(Body("plate", mass=10, inertia=(1, 1, 1), velocity=(20, 0, 0)))
+    s.add(RigidPoint("guide", (body, "ground"), (0, 0, 0), forces=2, moments=3,
+                     axis=(0, 0, 1)))
+    s.add(Spring("spring", (body, "ground"), ((0, 0, 0), (0, 0, -1)), stiffness=1000))
+    s.add(Wing("wing", body, (0, 0, 0), 1.0, 0.5, derivatives={"CZw": -2 * sp.pi}, rho=1.2,
+               unsteady=IndicialFunction((amplitude,), (exponent,)), apparent_mass=False))
+    return s
+
+
+def _plunge_roots(A: float, b: float) -> np.ndarray:
+    """By hand: the wing's quasi-steady force is -c_a z' with c_a = rho U S |CZw| / 2 =
+    1.2 * 20 * 0.5 * pi; lagged, -c_a ((1 - A) z' + A y) with y' = lam (z' - y), lam =
+    2 U b / c.  So m z'' + k z + c_a s ((1 - A) + A lam / (s + lam)) z = 0:
+    m s^3 + (m lam + c_a (1 - A)) s^2 + (k + c_a lam) s + k lam = 0."""
+    m, k, ca, lam = 10.0, 1000.0, 1.2 * 20 * 0.5 * np.pi, 2 * 20 * b / 0.5
+    return np.roots([m, m * lam + ca * (1 - A), k + ca * lam, k * lam])
+
+
+def test_wing_indicial_exponents_and_amplitudes(tmp_path):
+    """A symbolic exponent b of the lift lag must be positive (b = 0 never relaxes, b < 0
+    is an unstable lag) and the amplitudes' sum within [0, 1] (the lift at once after a
+    step lies between none and the steady lift): refused as the Wing refuses numbers;
+    good values give the hand cubic's roots, the boundaries A = 0 and 1 included."""
+    A1, b1 = sp.symbols("A1 b1", real=True)
+    eqs = symeom.derive(plunging_plate(A1, b1))
+    assert [(c.item, c.field) for c in eqs.conditions] == [
+        ("wing", "unsteady.exponents[0]"), ("wing", "sum(unsteady.amplitudes)")]
+    for model in _both(eqs, tmp_path, "plunge_cond"):
+        err = _refused(model, ModelError, r"item 'wing': unsteady.exponents\[0\] must be "
+                                          r"positive, got -0.3 \(model 'plunge', at b1=-0.3\)",
+                       b1=-0.3)
+        assert type(err).__name__ == "ModelError" and err.item == "wing"
+        _refused(model, ModelError, r"'wing': unsteady.exponents\[0\] must be positive, got 0 ",
+                 b1=0.0)
+        _refused(model, ModelError, r"'wing': sum\(unsteady.amplitudes\) must lie in \[0, 1\], "
+                                    r"got 1.2", A1=1.2)
+        _refused(model, ModelError, r"sum\(unsteady.amplitudes\) must lie in \[0, 1\], got -0.1",
+                 A1=-0.1)
+        for A, b in ((0.5, 0.3), (1.0, 0.13), (0.0, 2.0)):
+            np.testing.assert_allclose(np.sort_complex(model.eigenvalues(A1=A, b1=b)),
+                                       np.sort_complex(_plunge_roots(A, b)), rtol=1e-9)
+        with pytest.warns((BadPointsWarning, getattr(model, "BadPointsWarning", Warning)),
+                          match=r"unsteady.exponents\[0\] must be positive, got -0.1"):
+            w = model.eigenvalues(b1=[0.3, -0.1])
+        assert np.isnan(w[1]).all()
+        np.testing.assert_allclose(np.sort_complex(w[0]), np.sort_complex(_plunge_roots(0.5, 0.3)),
+                                   rtol=1e-9)
+    with pytest.raises(ModelError, match=r"item 'wing': unsteady.exponents\[0\] must be "
+                                         r"positive, got -1$"):
+        eqs.subs({"b1": -1})
+    with pytest.raises(ModelError, match=r"sum\(unsteady.amplitudes\) must lie in \[0, 1\]"):
+        eqs.subs({"A1": 2})
+    with pytest.raises(ModelError, match=r"item 'wing': unsteady: sum\(amplitudes\) must lie "
+                                         r"in \[0, 1\], got 1.2"):  # as by number
+        plunging_plate(1.2, 0.3)
+    with pytest.raises(ModelError, match="item 'wing': unsteady: exponent -0.3 must be positive"):
+        plunging_plate(0.5, -0.3)
 
 
 def test_beam_mass_per_length(tmp_path):

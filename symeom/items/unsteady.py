@@ -34,11 +34,14 @@ import sympy as sp
 from numpy.typing import ArrayLike
 
 from ..errors import FieldError, ModelError
-from .api import LagStates, Rows
+from .api import Condition, LagStates, Rows
+from .fields import POSITIVE, Requirement
 
 __all__ = ["IndicialFunction", "LagStates", "apparent_mass", "theodorsen", "wagner"]
 
 CHANNELS = ("u", "v", "w", "p", "q", "r")
+#: The range of the amplitudes' sum (an exponent is POSITIVE).
+AMPLITUDE_SUM = Requirement(lower=0.0, upper=1.0)
 
 
 @dataclass(frozen=True)
@@ -48,10 +51,23 @@ class IndicialFunction:
     Parameters
     ----------
     amplitudes : tuple of expr
-        ``A_i`` (dimensionless); ``1 - sum A_i`` is the instantaneous fraction.
+        ``A_i`` (dimensionless); ``1 - sum A_i`` is the instantaneous fraction, which
+        must lie in [0, 1]: ``0 <= sum A_i <= 1``.
     exponents : tuple of expr
         ``b_i > 0`` [1 / semi-chord travelled].
     name : str
+
+    Notes
+    -----
+    What physics requires of an indicial lift function: each term decays (``b_i >
+    0``; ``b_i = 0`` is a lag that never relaxes, a pole at zero and no steady lift,
+    ``b_i < 0`` an unstable lag state), and the circulatory lift right after a
+    step lies between none and the steady lift, ``0 <= phi(0) = 1 - sum A_i <= 1``
+    (Wagner's function starts at 1/2, Kuessner's at 0; potential flow's shed
+    vorticity never raises the lift above the steady value, nor reverses it).
+    Numbers are checked when a Wing takes the function; symbols give
+    :meth:`conditions`, checked when numbers go in (``Equations.subs``,
+    compiled models, generated modules).
     """
 
     amplitudes: tuple
@@ -79,11 +95,30 @@ class IndicialFunction:
                                        "amplitudes as exponents (at least one)")
             for b in exps:
                 if b.is_number and not b > 0:
-                    raise ModelError(item, f"unsteady: exponent {b} must be positive "
-                                           "(a lag that decays)")
+                    raise ModelError(item, f"unsteady: exponent {float(b):.6g} must be "
+                                           "positive (a lag that decays)")
+            total = sum(amps, sp.Integer(0))
+            if total.is_number and not 0 <= total <= 1:
+                raise ModelError(item, f"unsteady: sum(amplitudes) {AMPLITUDE_SUM.text()}, "
+                                       f"got {float(total):.6g} (1 - sum A_i is the "
+                                       "circulatory lift at once after a step, between none "
+                                       "and the steady lift)")
             return cls(amps, exps, value.name)
         raise FieldError(item, "unsteady must be None, 'quasi-steady', 'jones' or an "
                                f"IndicialFunction, got {value!r}")
+
+    def conditions(self, item: str) -> list[Condition]:
+        """The requirements its symbolic coefficients leave open, for the Wing ``item``:
+        ``unsteady.exponents[i]`` positive, ``sum(unsteady.amplitudes)`` in [0, 1]
+        (:class:`~symeom.items.api.Condition` records, refused with a ModelError)."""
+        out = [Condition(item, f"unsteady.exponents[{i}]", "range", (b,), POSITIVE.bounds,
+                         "ModelError")
+               for i, b in enumerate(self.exponents) if getattr(b, "free_symbols", None)]
+        total = sum(self.amplitudes, sp.Integer(0))
+        if total.free_symbols:
+            out.append(Condition(item, "sum(unsteady.amplitudes)", "range", (total,),
+                                 AMPLITUDE_SUM.bounds, "ModelError"))
+        return out
 
     @property
     def instantaneous(self) -> sp.Expr:

@@ -32,6 +32,7 @@ from .airfoil import LiftCurve, cambered_coefficients, naca4
 from .api import (
     GROUND,
     BodyState,
+    Condition,
     Context,
     Contribution,
     Elastic,
@@ -170,6 +171,14 @@ class Wing(Item):
         if self.lift_curve is not None and not lifts_along_z:
             raise ModelError(self.name, "lift_curve needs the lift slope CZw (a wing lifting "
                                         "along z); this wing has none")
+
+    def conditions(self) -> list[Condition]:
+        """The fields' open requirements and those of a symbolic indicial function
+        (:meth:`~symeom.items.unsteady.IndicialFunction.conditions`)."""
+        out = super().conditions()
+        if self.unsteady is not None:
+            out += self.unsteady.conditions(self.name)
+        return out
 
     @property
     def bodies(self) -> tuple[str, str]:
