@@ -353,21 +353,49 @@ def test_default_sweeps_of_the_examples(installed_reports):
         assert (res.sweep_values[0], res.sweep_values[-1]) == (lo, hi), leaf
 
 
+def _mathml_structure(markup: str) -> list:
+    """The MathML of ``markup`` as nested lists: a token (mi, mn, mo) is its text, mtext
+    ``("mtext", text)``, mrow its children in line, any other element ``(tag, *children)``."""
+    import xml.etree.ElementTree as ET
+
+    def walk(el) -> list:
+        tag = el.tag.split("}")[-1]
+        kids = [x for child in el for x in walk(child)]
+        if tag in ("mi", "mn", "mo"):
+            return [el.text]
+        if tag == "mtext":
+            return [("mtext", el.text)]
+        if tag in ("mrow", "math"):
+            return kids
+        return [(tag, *kids)]
+
+    assert markup.startswith("<math") and markup.endswith("</math>"), markup
+    return walk(ET.fromstring(markup))
+
+
 def test_latex_item_names_render_as_mathml(installed_reports):
     """EoM names items in LaTeX (the bicycle's actuator ``$m_{\\delta}$``, the yaw plane's
     ``$\\\\delta_{\\\\text{f}}$`` with an Octave string's doubled backslashes): the item
-    table shows them as MathML, by LaTeX's rules (a subscript takes one token or a
-    group; Greek letters by name; ``\\text`` upright), never as ``$...$`` source."""
+    table shows them as MathML, by LaTeX's rules (a script takes one token or a group;
+    Greek letters by name, ``\\phi`` the stroked phi and ``\\varphi`` the open one; ``-`` a
+    minus sign; ``\\text`` and ``\\mathrm`` upright), never as ``$...$`` source; markup in
+    a name stays text."""
     from symeom.studies.latex_names import name_markup
 
-    math = "<math xmlns='http://www.w3.org/1998/Math/MathML'>{}</math>".format
-    assert name_markup("$m_{\\delta}$") == math("<msub><mi>m</mi><mrow><mi>δ</mi></mrow>"
-                                                "</msub>")
-    assert name_markup("$\\\\delta_{\\\\text{f}}$") == math(
-        "<msub><mi>δ</mi><mrow><mtext>f</mtext></mrow></msub>")
-    assert name_markup("$z_20$") == math("<msub><mi>z</mi><mn>2</mn></msub><mn>0</mn>")
-    assert name_markup("$z_2-z_0$") == math("<msub><mi>z</mi><mn>2</mn></msub><mo>-</mo>"
-                                            "<msub><mi>z</mi><mn>0</mn></msub>")
+    def shape(name: str) -> list:
+        return _mathml_structure(name_markup(name))
+
+    assert shape("$m_{\\delta}$") == [("msub", "m", "\u03b4")]
+    assert shape("$\\\\delta_{\\\\text{f}}$") == [("msub", "\u03b4", ("mtext", "f"))]
+    assert shape("$z_20$") == [("msub", "z", "2"), "0"]
+    assert shape("$z_2-z_0$") == [("msub", "z", "2"), "\u2212", ("msub", "z", "0")]
+    assert shape("$\\phi$") == ["\u03d5"] and shape("$\\varphi$") == ["\u03c6"]
+    assert shape("$\\omega_{\\mathrm{n}}$") == [("msub", "\u03c9", ("mtext", "n"))]
+    assert shape("$\\dot{x}_1$") == [("msub", ("mover", "x", "\u02d9"), "1")]
+    assert shape("$\\frac{a}{2}$") == [("mfrac", "a", "2")]
+    assert shape("$\\text{a<b} & c$") == [("mtext", "a<b"), "&", "c"]
+    assert "<script" not in name_markup("$\\text{<script>x</script>}$")
+    assert name_markup("$a_$ rear") == "$a_$ rear"  # not LaTeX: text
     assert name_markup("a <b>") == "a &lt;b&gt;"
     assert name_markup("cost $5") == "cost $5"  # one dollar sign: text
     page = (installed_reports["eom_examples.bicycle_rider"][1] / "report.html").read_text(
