@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import random
+import re
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from decimal import Decimal
@@ -93,21 +94,47 @@ def exact_float(number: float) -> sp.Rational:
     """
     if number.is_integer():
         return sp.Integer(int(number))
+    return sp.Rational(*exact_ratio(number))
+
+
+def exact_ratio(number: float) -> tuple[int, int]:
+    """:func:`exact_float` as ``(numerator, denominator)`` in lowest terms (Python ints),
+    for callers that build SymPy's internal rationals directly (``number`` finite)."""
+    if number.is_integer():
+        return int(number), 1
     text = repr(number)
     if len(text.lstrip("-").replace(".", "").lstrip("0")) <= 12 and "e" not in text:
-        return sp.Rational(text)  # a short decimal is what was meant
+        whole, _, frac = text.partition(".")  # a short decimal is what was meant
+        p, q = int(whole + frac), 10 ** len(frac)
+        g = math.gcd(p, q)
+        return p // g, q // g
     x = abs(number)
-    tol = Fraction(FLOAT_ULPS * math.ulp(x))
-    exact = Fraction(x)
-    lo, hi = exact - tol, exact + tol
-    if lo <= 0:
-        p, q = exact.numerator, exact.denominator
+    n, d = x.as_integer_ratio()  # exact: d and the ulp's denominator are powers of two
+    tn, td = (FLOAT_ULPS * math.ulp(x)).as_integer_ratio()
+    D = max(d, td)
+    n, tn = n * (D // d), tn * (D // td)
+    if n - tn <= 0:
+        p, q = x.as_integer_ratio()
     else:
-        p, q = _simplest_between(lo.numerator, lo.denominator, hi.numerator, hi.denominator)
-    short = Fraction(text.lstrip("-"))
-    if short.denominator < q:
-        p, q = short.numerator, short.denominator
-    return sp.Rational(-p if number < 0 else p, q)
+        p, q = _simplest_between(n - tn, D, n + tn, D)
+    sp_, sq = _decimal_ratio(text.lstrip("-"))
+    if sq < q:
+        p, q = sp_, sq
+    return (-p if number < 0 else p), q
+
+
+def _decimal_ratio(text: str) -> tuple[int, int]:
+    """``(p, q)`` in lowest terms of a decimal in ``repr`` form (``"1.5e-07"``, ``"12.25"``)."""
+    mantissa, _, exponent = text.partition("e")
+    whole, _, frac = mantissa.partition(".")
+    p, q = int(whole + frac), 10 ** len(frac)
+    e = int(exponent) if exponent else 0
+    if e >= 0:
+        p *= 10 ** e
+    else:
+        q *= 10 ** -e
+    g = math.gcd(p, q)
+    return p // g, q // g
 
 
 def exact_floats(expr: sp.Expr) -> sp.Expr:
@@ -313,6 +340,10 @@ class ParameterSet(Mapping):
         return out
 
 
+_PLAIN_NAME = re.compile(r"[A-Za-z0-9_ .\-]*")
+_TO_UNDERSCORE = str.maketrans(" -.", "___")
+
+
 def signal_name(name: str) -> str:
     """A python-control friendly signal name: no spaces, dots or LaTeX.
 
@@ -321,13 +352,16 @@ def signal_name(name: str) -> str:
     leading/trailing ones go (``"front wheel"`` and ``"front-wheel"`` both give
     ``"front_wheel"``, which is why :meth:`System.add` refuses such pairs).
     """
-    out = []
-    for ch in name:
-        if ch.isalnum() or ch == "_":
-            out.append(ch)
-        elif ch in " -.":
-            out.append("_")
-    s = "".join(out).strip("_")
+    if _PLAIN_NAME.fullmatch(name):  # ASCII letters, digits and separators: the common case
+        s = name.translate(_TO_UNDERSCORE).strip("_")
+    else:
+        out = []
+        for ch in name:
+            if ch.isalnum() or ch == "_":
+                out.append(ch)
+            elif ch in " -.":
+                out.append("_")
+        s = "".join(out).strip("_")
     while "__" in s:
         s = s.replace("__", "_")
     return s or "signal"

@@ -32,15 +32,19 @@ def as_float(m: Any) -> np.ndarray:
     if isinstance(m, float | int):
         return np.asarray(float(m))
     if isinstance(m, sp.MatrixBase):
-        out = np.zeros(m.shape)
         rep = getattr(m, "_rep", None)  # SymPy's DomainMatrix of a dense matrix: fast
         if rep is None:
             return np.array([float(e) for e in m], dtype=float).reshape(m.shape)
         K = rep.domain
-        plain = K.is_QQ or K.is_ZZ
+        if K.is_QQ or K.is_ZZ:  # the common case: rationals, read without SymPy numbers
+            return np.array([float(x) for x in rep.to_list_flat()],
+                            dtype=float).reshape(m.shape)
+        out = np.zeros(m.shape)
         for (i, j), x in rep.to_dok().items():
-            out[i, j] = float(x) if plain else _number(K.to_sympy(x))
+            out[i, j] = _number(K.to_sympy(x))
         return out
+    if isinstance(m, sp.Rational):
+        return np.asarray(m.p / m.q)  # correctly rounded, as float(m)
     return np.asarray(_number(m))
 
 
@@ -157,6 +161,9 @@ class _TwinPlaced:
     name: str
 
 
+#: The exact assembly's per-body matrices, unused here (the arrays below hold them).
+_Z66, _Z61 = sp.ImmutableDenseMatrix.zeros(6, 6), sp.ImmutableDenseMatrix.zeros(6, 1)
+
 _KINDS = {"constraint": "constraints", "nonholonomic": "nonholonomic", "elastic": "elastic",
           "input": "inputs", "output": "outputs"}
 
@@ -178,8 +185,7 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
     bodies = system.bodies
     nb = len(bodies)
     n = 6 * nb
-    z6 = sp.zeros(6, 6)
-    asm = Assembly(system, bodies, [z6] * nb, [z6] * nb, [z6] * nb, [sp.zeros(6, 1)] * nb)
+    asm = Assembly(system, bodies, [_Z66] * nb, [_Z66] * nb, [_Z66] * nb, [_Z61] * nb)
     ctx = Context(bodies)
     geo = geometry(bodies, as_float, ctx)
     mass, damping, stiffness = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))

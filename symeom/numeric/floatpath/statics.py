@@ -30,7 +30,7 @@ import numpy as np
 from ...errors import StaticEquilibriumError
 from .assembly import as_float
 from .hessians import float_hessian
-from .rank import independent_rows, rank
+from .rank import column_norms, independent_rows, rank
 
 __all__ = ["FloatStatics"]
 
@@ -63,21 +63,22 @@ class FloatStatics:
         nq = self.part.nq
         if not np.any(lam):
             return np.zeros((nq, nq)), 0.0
-        blocks = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float,
-                               self.fa.convention)
+        terms = float_hessian(item.record.hessian, np.asarray(lam, dtype=float), as_float,
+                              self.fa.convention)
         index = self._moving_index
         slot: dict[int, int] = {}
         placed = []
-        for rb, cb, blk in blocks:
+        for rb, r0, cb, c0, m in terms:
             i, j = index.get(rb), index.get(cb)
             if i is None or j is None:
                 continue  # ground, or a body the coordinates do not move
-            placed.append((slot.setdefault(i, len(slot)), slot.setdefault(j, len(slot)), blk))
+            placed.append((6 * slot.setdefault(i, len(slot)) + r0,
+                           6 * slot.setdefault(j, len(slot)) + c0, m))
         if not placed:
             return np.zeros((nq, nq)), 0.0
         H = np.zeros((6 * len(slot), 6 * len(slot)))
-        for a, b, blk in placed:
-            H[6 * a : 6 * a + 6, 6 * b : 6 * b + 6] += blk
+        for r, c, m in placed:
+            H[r : r + m.shape[0], c : c + m.shape[1]] += m
         Tb = np.vstack([self._body_T[i] for i in slot])
         t = float(np.abs(Tb).max())
         return Tb.T @ H @ Tb, t * float(np.abs(H).max()) * t
@@ -133,7 +134,7 @@ class FloatStatics:
         # left-right cancellation) is noise of that size relative to the Cauchy-Schwarz
         # bound |T_i| |row_j|.  Left in, the rank tests below (which equilibrate rows)
         # would count such a row as independent and solve on noise.
-        t_norm = np.linalg.norm(T, axis=0)
+        t_norm = column_norms(T)
         if unknown:
             r_norm = np.array([np.linalg.norm(it.rows[r]) for it, r in unknown])
             A[np.abs(A) <= NOISE * np.outer(t_norm, r_norm)] = 0.0
