@@ -48,3 +48,26 @@ def test_roots_equal_the_reference(rows):
 def test_symbolic_equals_numeric():
     assert_symbolic_equals_numeric(symeom.derive(sample.pyramid(symbolic="all", rows=2)),
                                    symeom.derive(sample.pyramid(rows=2)))
+
+
+def test_float_path_equals_the_reference_in_y_and_pitch():
+    """The float path on four rows (10 blocks, 40 strings) against the independent
+    linearizer, root for root, in the exact path's coordinates.
+
+    By hand, a block on two V's of strings at 45 degrees in the x-z plane, the pairs at
+    y = +-0.1: a string along ``d = (s, 0, 1)/sqrt 2`` (``s = -1`` up to the left, ``+1``
+    to the right) fixes ``d . (t + theta x r)`` of its end ``r = (0, e, 0)``
+    (``e = +-0.1``), ``theta x r = e (-yaw, 0, roll)``: ``s x + z + e (roll - s yaw)``.
+    The two ``e`` give ``s x + z = 0`` and ``roll = s yaw``, the two ``s``: x, z, roll and
+    yaw held to first order (relative to the blocks above), y and pitch free.
+    The strings' lines pass through the centres (no pitch arm): in floats, the arms
+    ``d_x r_z - d_z r_x`` once left 1e-16, which the rank decisions took for a column
+    (x and z chosen in place of pitch, and damped roots at 0.33 1/s of an undamped
+    pyramid)."""
+    rows = 4
+    ref = reference(rows)
+    num = symeom.derive_numeric(sample.pyramid(rows=rows))
+    assert num.coordinates == [f"block_{i}{j}_{c}" for i in range(1, rows + 1)
+                               for j in range(1, i + 1) for c in ("y", "pitch")]
+    assert_same_roots(num.compile().eigenvalues(), state_roots(ref["M"], ref["C"], ref["K"]),
+                      rtol=1e-7)

@@ -152,6 +152,21 @@ def _direction_rows(count: int, unit: Any) -> np.ndarray:
     return _perpendicular_basis(unit).T
 
 
+def _lever_rows(bf: np.ndarray, r: np.ndarray, size: np.ndarray) -> np.ndarray:
+    """The moment arms ``-bf [r]x`` (``r x d`` of each direction ``d``), an entry that is
+    a rounding of zero set to zero.  A force along a line through the body's centre
+    (``r`` parallel to ``d``: the pyramid's strings) has no arm, but ``d_x r_z - d_z r_x``
+    of factors rounded from the absolute positions leaves 1e-16, which the rank
+    decisions' equilibration would take for a column (:mod:`.rank` scales each column to
+    a largest entry of one).  ``size``: the magnitudes ``r`` was formed from (``|point| +
+    |centre|``), whose rounding ``r`` and ``d`` carry; an arm below 64 ulps of them is
+    no arm (1e-14 m on a car of metres)."""
+    arm = -bf @ _skew(r)
+    bound = np.abs(bf) @ np.abs(_skew(size))
+    arm[np.abs(arm) <= 64 * np.finfo(float).eps * bound] = 0.0
+    return arm
+
+
 def _point_rows(geo: _Geometry, bodies: tuple[str, str], points: tuple[np.ndarray, np.ndarray],
                 bf: np.ndarray, bm: np.ndarray) -> tuple[dict[str, np.ndarray], tuple]:
     """Rows of the relative motion of two attachment points (``point_rows``)."""
@@ -162,12 +177,13 @@ def _point_rows(geo: _Geometry, bodies: tuple[str, str], points: tuple[np.ndarra
     blocks: dict[str, np.ndarray] = {}
     radii = []
     for sign, b, point in ((1.0, b1, points[0]), (-1.0, b2, points[1])):
-        r = point - geo.location(b)
+        centre = geo.location(b)
+        r = point - centre
         radii.append(r)
         blk = np.zeros((nf + nm, 6))
         if nf:
             blk[:nf, :3] = bf
-            blk[:nf, 3:] = -bf @ _skew(r)
+            blk[:nf, 3:] = _lever_rows(bf, r, np.abs(point) + np.abs(centre))
         if nm:
             blk[nf:, 3:] = bm
         blocks[b] = blocks[b] + sign * blk if b in blocks else sign * blk
