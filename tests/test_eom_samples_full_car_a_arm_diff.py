@@ -61,11 +61,10 @@ def test_float_path_equals_exact_path(eqs):
     +0.20 1/s on this statically indeterminate car.
 
     The free car's zero roots are compared by count up to 1e-3 of the spectral radius
-    (70 1/s): in exact arithmetic (the exact state matrix over the rationals) zero is a
-    triple root (nullities 2, 3, 3 of ``A``, ``A^2``, ``A^4``: the free rolling ``x`` a
-    Jordan chain, ``y`` simple) next to a real root at +9.2e-6 1/s (the heading); in
-    floats, of either path, that defective cluster splits by a root of the rounding, to
-    about 0.01 1/s (1.7e-4 of the radius), while the next root is at 5.9 1/s."""
+    (70 1/s): in exact arithmetic zero is a four-fold root (two Jordan chains, see
+    ``test_heading_is_a_steady_state``); in floats, of either path, that defective
+    cluster splits by a root of the rounding, to about 0.0055 1/s (8e-5 of the
+    radius, too near the default 1e-4), while the next root is at 6.5 1/s."""
     num = symeom.derive_numeric(car())
     assert_float_equals_exact(eqs, num, zero_roots=1e-3)
     g, m, a, b = D["g"], D["m"], D["a"], D["b"]
@@ -122,3 +121,34 @@ def test_open_differential_speed_split(eqs, n, axle, left, right):
         assert abs(carrier - half_sum).max() <= 1e-9 * scale, name
     assert abs(n["Cv"][row[f"{left}_spin"]]).max() > 0  # the wheels do spin
 
+
+
+def test_heading_is_a_steady_state(eqs):
+    """By hand: at a constant heading ``psi`` the car drives straight along it, ``y' = u
+    psi``: nothing deflects and no tyre slips, so the rigid yaw ``w`` (the chassis' yaw 1,
+    each upright's ``x`` ``-y_u``: its centre at ``y_u = +-0.8`` m) with the lateral
+    velocity ``u`` satisfies ``K w + u C e_y = 0``, and ``K e_y = 0`` (the lateral
+    position is free): a Jordan chain of length 2 at zero, exactly.  With the free
+    rolling ``x`` (``K`` annihilates the car's rigid translation along x, whose ``C``
+    is zero) zero is a four-fold root: the exact state matrix has nullities 2 and 4 of
+    ``A`` and ``A^2``.  The massless lower A-arms, declared at rest, once broke the
+    chain (their dampers saw the chassis pass at ``u``: a root at +9.2e-6 1/s)."""
+    import sympy as sp
+    from sympy.polys.matrices import DomainMatrix
+
+    q = eqs.coordinates
+    u = sp.nsimplify(D["u"])
+    w = sp.zeros(len(q), 1)
+    w[q.index("Chassis_yaw")] = 1
+    for c, side in (("LF", 1), ("LR", 1), ("RF", -1), ("RR", -1)):
+        w[q.index(f"{c}_Upright_x")] = -side * (sp.nsimplify(D["tf"]) / 2 - sp.Rational(1, 10))
+    ey = sp.zeros(len(q), 1)
+    ey[q.index("Chassis_y")] = 1
+    assert (eqs.K * ey).is_zero_matrix
+    assert (eqs.K * w + u * eqs.C * ey).is_zero_matrix
+    n = len(q)
+    field = [DomainMatrix.from_Matrix(m).to_field() for m in (eqs.M, eqs.C, eqs.K)]
+    Mi = field[0].inv()
+    zero, one = (DomainMatrix.from_Matrix(m).to_field() for m in (sp.zeros(n, n), sp.eye(n)))
+    A = zero.hstack(one).vstack((-(Mi * field[2])).hstack(-(Mi * field[1])))
+    assert [2 * n - (A ** k).rank() for k in (1, 2, 3)] == [2, 4, 4]

@@ -165,8 +165,10 @@ def a_arm_corner(system: System, corner: str, geometry: AArmGeometry, *, a: Any,
       pivot``) at ``(a - 0.25, 0.5, sle_z - 0.05)`` (``a + 0.25`` at the rear) and the
       ``Drop link`` from the lower A-arm at ``sle`` 0.05 m down to it.
 
-    The wheel and the upright move forward at ``u``; the massless arms are at rest
-    (they move as their joints make them).  The anti-roll bar between the left and right
+    The wheel and the upright move forward at ``u``; the massless arms are declared at
+    rest: they move as their joints make them, at ``u`` with the chassis and the
+    upright (:func:`symeom.symbolic.assembly.carried_velocities`), so the suspension
+    damper sees no speed.  The anti-roll bar between the left and right
     arms, the tyre and the driveline are the model's.
 
     Parameters

@@ -40,6 +40,15 @@ spin).  At ``u = 0`` the file leaves the slip dampers and slip-angle
 sensors out; so does this model, and also 'β' and 'α_u' (their gains divide by
 ``u``).  ``ARGUMENT = None``: EoM_samples' scripts run it at one speed
 (the speed ``u`` is a parameter like the others).
+
+Zero roots: the free rolling ``x`` (a Jordan chain: ``x`` grows at a constant
+speed perturbation) and the lateral position with the heading (a chain: at a
+constant heading ``psi`` the car drives straight, ``y' = u psi``, nothing deflects
+and no tyre slips), a four-fold zero in exact arithmetic.  The massless lower
+A-arms are declared at rest; they move with the chassis
+(:func:`symeom.symbolic.assembly.carried_velocities`): taken at rest, their
+suspension dampers saw the chassis pass at ``u`` and resisted the heading, a root
+at +9.2e-6 1/s.
 """
 
 from __future__ import annotations

@@ -15,8 +15,10 @@ sideways, the 'Pinion' (0.2 kg m^2 about x, radius 0.01 m) drives it, the input
 longitudinal slip damper 'Tire, X' (``20000 / u``); the lateral tyre forces are
 the inputs 'Y_lf' ... and the aligning moments 'N_lf' ... (EoM_samples' driver script
 closes the loop with a nonlinear tyre), so the car alone has no lateral
-stiffness (its free steering, yaw and roll then have a slow antisymmetric
-divergence, a root near +0.04 1/s at 80 km/h).  Outputs per corner (lf, lr, rf, rr):
+stiffness (its free steering, yaw and roll then have a slow real root, -0.0039 1/s
+at 80 km/h; +0.040 1/s in ``convention="eom"``, whose body-frame velocities give
+the suspension dampers between the chassis and the massless lower A-arms, declared
+at rest, a speed-dependent stiffness).  Outputs per corner (lf, lr, rf, rr):
 'Zs_lf',
 'Zd_lf' (tyre load, spring and damper parts), 'u_lf', 'v_lf' (contact point
 velocities in the wheel's frame), 'δ_lf' (steer angle relative to the chassis),

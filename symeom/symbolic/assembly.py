@@ -22,7 +22,7 @@ from typing import Generic, TypeVar
 import sympy as sp
 
 from ..errors import ModelError
-from ..items import GROUND
+from ..items import GROUND, Body
 from ..items._geometry import skew
 from ..items.api import (
     Block,
@@ -105,6 +105,7 @@ class Assembly:
 
     def __post_init__(self) -> None:
         self._index = {b.name: k for k, b in enumerate(self.bodies)}
+        self._carried: dict[int, sp.Matrix] | None = None
 
     @property
     def nbodies(self) -> int:
@@ -127,7 +128,16 @@ class Assembly:
         return Placed(record, self.blocks_of(record.rows), record.rows.nrows)
 
     def velocity(self, body: str) -> sp.Matrix:
-        return sp.zeros(3, 1) if body == GROUND else self.bodies[self._index[body]].velocity
+        """Nominal velocity of a body: its own, or the one its constraints carry it at
+        (:func:`carried_velocities`); zero for ground."""
+        if body == GROUND:
+            return sp.zeros(3, 1)
+        if self._carried is None:
+            self._carried = carried_velocities(
+                self.bodies, [(set(c.blocks), any(b == GROUND for b, _ in c.record.rows.blocks))
+                              for c in self.constraints])
+        k = self._index[body]
+        return self._carried.get(k, self.bodies[k].velocity)
 
     def blocks_of(self, rows: Rows) -> BodyBlocks:
         """Row blocks keyed by body index, ground dropped, same body summed."""
@@ -197,6 +207,67 @@ def assemble(system: System) -> Assembly:
     return asm
 
 
+def _at_rest_massless(body: Body) -> bool:
+    return (body.mass == 0 and all(i == 0 for i in body.inertia)
+            and all(e == 0 for e in body.velocity) and all(e == 0 for e in body.angular_velocity))
+
+
+def carried_velocities(bodies: list, links: Iterable[tuple[set[int], bool]]
+                       ) -> dict[int, sp.Matrix]:
+    """The nominal velocity of the massless bodies at rest that their constraints carry.
+
+    A massless body declared at rest moves as its constraints make it
+    (:mod:`.nominal`): a suspension arm pinned to a chassis and an upright that both
+    move at ``v0`` moves at ``v0``.  So a damper between the arm and the chassis has no
+    relative speed, and the consistent convention must not see one (at rest, the arm
+    would seem to fall behind the chassis at ``v0``: a speed-dependent stiffness
+    ``c b_f [v0]x`` on the arm's rotation).  A group of such bodies, joined by
+    constraints (``links``: the body indices of each constraint and whether it holds
+    ground) only to bodies that all translate at one velocity ``v0 != 0`` without
+    spin, moves at ``v0``; a group that touches ground, or bodies with different
+    motions or a spin (a contact patch between a wheel and the road), keeps its
+    declared rest.
+
+    Returns
+    -------
+    dict
+        Body index -> ``v0`` (3x1), for the carried bodies only.
+    """
+    free = {k for k, b in enumerate(bodies) if _at_rest_massless(b)}
+    touches: dict[int, set[int | None]] = {k: set() for k in free}
+    for members, grounded in links:
+        for k in members & free:
+            touches[k] |= (members - {k}) | ({None} if grounded else set())
+    out: dict[int, sp.Matrix] = {}
+    seen: set[int] = set()
+    for start in sorted(touches):
+        if start in seen or not touches[start]:
+            continue
+        group: set[int] = set()
+        stack, outside = [start], set[int | None]()
+        while stack:
+            k = stack.pop()
+            if k in group:
+                continue
+            group.add(k)
+            for j in touches[k]:
+                if j is not None and j in free:
+                    stack.append(j)
+                else:
+                    outside.add(j)
+        seen |= group
+        if None in outside:
+            continue
+        motions = {(tuple(bodies[j].velocity), tuple(bodies[j].angular_velocity))
+                   for j in outside if j is not None}
+        if len(motions) != 1:
+            continue
+        (v0, w0), = motions
+        if all(e == 0 for e in w0) and any(e != 0 for e in v0):
+            out.update({k: sp.Matrix(v0) for k in group})
+    return out
+
+
 def velocity_rows(asm: Assembly, placed: Placed, convention: str) -> BodyBlocks:
     """Coefficients on ``p`` of the velocity across an item (``rows p' + vrows p``).
 
@@ -205,7 +276,8 @@ def velocity_rows(asm: Assembly, placed: Placed, convention: str) -> BodyBlocks:
 
     ``convention="consistent"``: the relative velocity of the two attachment
     points expressed in the frame of the first body (of the second if the first
-    is ground): only ``b_f skew(v0_1 - v0_2)`` on that body's rotation.  For an
+    is ground): only ``b_f skew(v0_1 - v0_2)`` on that body's rotation, with the
+    velocity a massless body at rest is carried at (:meth:`Assembly.velocity`).  For an
     item tied to ground the two conventions agree.  Rows without a point pair
     (beams, membranes) get no speed terms.
     """

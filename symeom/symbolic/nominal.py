@@ -13,7 +13,10 @@ the item, the bodies and their velocities.
 A massless body at rest is not checked either: it carries no momentum, so its
 nominal motion is no statement about the steady motion; it moves as the
 constraints make it (a tyre's contact patch that follows the wheel "in
-rotation" does not spin with it, as in EoM's samples).
+rotation" does not spin with it, as in EoM's samples).  Where its constraints
+join it only to bodies translating at one velocity (a suspension arm between a
+chassis and an upright), the consistent convention's velocity terms take it at
+that velocity (:func:`~symeom.symbolic.assembly.carried_velocities`).
 
 Constraints to ground are not checked: as in EoM they hold the *perturbation*
 of the motion (the ``speed`` constraint of a vehicle holds its forward speed

@@ -19,8 +19,8 @@ import sympy as sp
 from ...errors import ModelError
 from ...items import GROUND
 from ...items.api import Constraint, Context, Elastic, Inertia, Input, Output, StaticLoad
-from ...symbolic.assembly import Assembly, Placed
-from .contributions import Fallback, geometry, twin_records
+from ...symbolic.assembly import Assembly, Placed, carried_velocities
+from .contributions import Fallback, FloatRecord, geometry, twin_records
 
 __all__ = ["FloatAssembly", "FloatItem", "as_float", "float_assembly"]
 
@@ -240,6 +240,11 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
                 placed.append((kind, pl, pl.blocks, pl.nrows, rec.rows.relative))
             else:
                 raise ModelError(item.name, f"unknown contribution {type(rec).__name__}")
+    carried = carried_velocities(bodies, [
+        (set(blocks), _holds_ground(pl.record)) for kind, pl, blocks, _, _ in placed
+        if kind == "constraints"])
+    for k, v0 in carried.items():
+        fa.velocities[k] = _vec3(v0)
     for kind, pl, blocks, nrows, relative in placed:
         it = FloatItem(pl, _rows(blocks, nrows, n), bodies=tuple(sorted(blocks)))
         if kind in ("nonholonomic", "elastic", "outputs"):
@@ -250,6 +255,13 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
         if s.record.actuator is not None and s.record.actuator not in names:
             raise ModelError(s.name, f"unknown actuator '{s.record.actuator}'")
     return fa
+
+
+def _holds_ground(record: Any) -> bool:
+    """Whether a constraint record (a float twin's or an item's own) acts on ground."""
+    if isinstance(record, FloatRecord):
+        return GROUND in record.blocks
+    return any(b == GROUND for b, _ in record.rows.blocks)
 
 
 def _vec3(m: Any) -> np.ndarray:
