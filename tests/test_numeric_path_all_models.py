@@ -66,13 +66,15 @@ _FIRST_ORDER = (r"an input acts directly on the damped massless coordinate\(s\) 
 REFUSED: dict[tuple[str, str], tuple[type[Exception], str, str]] = {
     **{("eom_samples.yaw_plane_flex_steer", c): (
         symeom.ModelError, _FIRST_ORDER.format("'front_wheel_y', 'rear_wheel_y'"),
-        "the steer input acts on the massless wheels, held laterally by a spring and "
-        "damped by the tyres: first-order coordinates driven by the input (Fq)")
+        "the steer input (a lateral force at the front tyre) acts on the massless wheels, "
+        "held by the flex springs and damped by the tyres: first-order coordinates driven "
+        "by the input (the exact path's Fq)")
        for c in CONVENTIONS},
     **{("eom_samples.yaw_plane_roll_steer", c): (
         symeom.ModelError, _FIRST_ORDER.format("'chassis_roll'"),
-        "the roll input (a moment) acts on the massless chassis roll, held by the roll "
-        "spring and damper: a first-order coordinate driven by the input (Fq)")
+        "the steer input's lateral force, on the massless wheels hinged to the chassis, "
+        "acts on the chassis roll (no roll inertia), held by the roll stiffness and "
+        "damped by the tyres: a first-order coordinate driven by the input (Fq)")
        for c in CONVENTIONS},
     **{("eom_samples.yaw_plane_flex_roll_steer", c): (
         symeom.ModelError,
