@@ -65,12 +65,11 @@ def test_products_equal_sympy_matrix_products():
 
 
 def test_exact_quotient():
-    from sympy.polys.domains import QQ
-    from sympy.polys.rings import ring
+    from flint import fmpq, fmpq_mpoly_ctx
 
-    _, x, y, z = ring("x y z", QQ)
+    x, y, z = fmpq_mpoly_ctx.get(("x", "y", "z"), "lex").gens()
     f = x * y - 3 * z + 1
-    g = x ** 3 + y * z ** 2 - QQ(1, 2)
+    g = x ** 3 + y * z ** 2 - fmpq(1, 2)
     assert exact_quotient(f * g, f) == g
     assert exact_quotient(f * g * f, f) == f * g
     assert exact_quotient(f * g + 1, f) is None

@@ -16,7 +16,10 @@ once by factoring a (small) denominator polynomial:
   divide the numerator divided out, by exact division.
 
 The result is a reduced fraction of expanded polynomials (the factors are
-irreducible), the same rational function as the field's.  Generators are the
+irreducible), the same rational function as the field's.  The polynomials are
+FLINT's (``python-flint``'s ``fmpq_mpoly``, in C): products, exact divisions
+and factorizations there cost a small fraction of SymPy's pure-Python ring,
+which was most of a large model's derivation time.  Generators are the
 expressions' symbols and their non-polynomial atoms (``sqrt(h**2 + 1)``,
 ``sin(lam)``) as in :func:`symeom.symbolic.linalg.field_of`, always in the
 same order (:func:`sympy.default_sort_key`), so nothing depends on the hash
@@ -29,9 +32,10 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import sympy as sp
+from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz
+from flint.utils.flint_exceptions import DomainError
 from sympy.core.sorting import default_sort_key
-from sympy.polys.domains import QQ
-from sympy.polys.rings import PolyElement, PolyRing
+from sympy.polys.polyutils import expr_from_dict
 
 __all__ = ["FactoredField", "Frac", "FracMatrix", "Unsupported", "generators", "is_reduced"]
 
@@ -79,11 +83,11 @@ class Frac:
 
     __slots__ = ("field", "num", "den")
 
-    def __init__(self, field: FactoredField, num: PolyElement, den: dict[int, int]):
+    def __init__(self, field: FactoredField, num: fmpq_mpoly, den: dict[int, int]):
         self.field, self.num, self.den = field, num, den
 
     def __bool__(self) -> bool:
-        return bool(self.num)
+        return not self.num.is_zero()
 
     def __neg__(self) -> Frac:
         return Frac(self.field, -self.num, self.den)
@@ -112,13 +116,18 @@ class Frac:
     def inverse(self) -> Frac:
         """``1 / self`` (the numerator is factored into new denominator factors)."""
         coeff, factors = self.field.factor(self.num)
-        num = self.field.power_product(self.den) * self.field.ring.ground_new(QQ.one / coeff)
+        num = self.field.power_product(self.den) * (1 / coeff)
         return Frac(self.field, num, factors)
 
     def __pow__(self, n: int) -> Frac:
         if n < 0:
             return self.inverse() ** (-n)
         return Frac(self.field, self.num ** n, {i: k * n for i, k in self.den.items()})
+
+
+def _key(p: fmpq_mpoly) -> tuple:
+    """A hashable key of a polynomial (its terms, in the ring's order)."""
+    return tuple(p.terms())
 
 
 class FactoredField:
@@ -147,9 +156,14 @@ class FactoredField:
         # the atoms in place of their generators, for turning results back into expressions
         self.atoms = [self.back.get(g, g) for g in gens]
         self.roots = any(a.is_Pow for a in self.back.values())
-        self.ring = PolyRing(gens, QQ) if gens else PolyRing([sp.Dummy("one")], QQ)
+        # generators x0 > x1 > ... in lexicographic order, as SymPy's ring of ``gens``
+        self.ring = fmpq_mpoly_ctx.get(tuple(f"x{i}" for i in range(max(len(gens), 1))), "lex")
+        self.ngens = self.ring.nvars()
+        self.gens = self.ring.gens()
+        self.zero = self.ring.from_dict({})
+        self.one = self.ring.constant(1)
         self.index = {g: i for i, g in enumerate(gens)}
-        self.factors: list[PolyElement] = []
+        self.factors: list[fmpq_mpoly] = []
         self._factor_id: dict = {}
         self._factored: dict = {}
         self._powers: dict = {}
@@ -164,19 +178,20 @@ class FactoredField:
         hit = self._memo.get(e)
         if hit is not None:
             return hit
-        ring = self.ring
         out: Frac | None
         if e.is_Rational:
-            out = Frac(self, ring.ground_new(QQ(int(e.p), int(e.q))), {})
+            out = Frac(self, self.ring.constant(fmpq(int(e.p), int(e.q))), {})
         elif e in self.index:
-            out = Frac(self, ring.gens[self.index[e]], {})
+            out = Frac(self, self.gens[self.index[e]], {})
         elif e in self.subs:
             out = self._convert(self.subs[e])
         elif e.is_Add:
-            out = self._sum([self._convert(a) for a in e.args])
+            out = self._add(e)
         elif e.is_Mul:
-            out = self._monomial(e)
-            if out is None:
+            term = self._monomial(e)
+            if term is not None:
+                out = Frac(self, self.ring.from_dict({term[0]: term[1]}), {})
+            else:
                 parts = [self._convert(a) for a in e.args]
                 out = parts[0]
                 for p in parts[1:]:
@@ -192,20 +207,43 @@ class FactoredField:
         self._memo[e] = out
         return out
 
-    def _monomial(self, e: sp.Expr) -> Frac | None:
-        """A product of a rational and powers of generators, built directly (or None)."""
-        expv = [0] * self.ring.ngens
-        coeff = QQ.one
-        for a in e.args:
+    def _monomial(self, e: sp.Expr) -> tuple | None:
+        """``(exponents, coefficient)`` of a rational times powers of generators (or None)."""
+        index = self.index
+        if e.is_Rational:
+            return (0,) * self.ngens, fmpq(int(e.p), int(e.q))
+        args = e.args if e.is_Mul else (e,)
+        expv = [0] * self.ngens
+        coeff = fmpq(1)
+        for a in args:
             if a.is_Rational:
-                coeff = coeff * QQ(int(a.p), int(a.q))
+                coeff = coeff * fmpq(int(a.p), int(a.q))
                 continue
             base, n = (a.base, a.exp) if a.is_Pow else (a, sp.S.One)
-            i = self.index.get(base)
+            i = index.get(base)
+            if i is None and base in self.subs:  # an atom: a power of its generator
+                g = self.subs[base]
+                g, k = (g.base, g.exp) if g.is_Pow else (g, sp.S.One)
+                i, n = index.get(g), n * k
             if i is None or not n.is_Integer or n < 0:
                 return None
             expv[i] += int(n)
-        return Frac(self, self.ring.from_dict({tuple(expv): coeff}), {})
+        return tuple(expv), coeff
+
+    def _add(self, e: sp.Expr) -> Frac:
+        """A sum: its polynomial monomials gathered into one polynomial, the rest converted."""
+        terms: dict = {}
+        rest = []
+        for a in e.args:
+            m = self._monomial(a) if a not in self._memo else None
+            if m is None:
+                rest.append(self._convert(a))
+            else:
+                terms[m[0]] = terms.get(m[0], 0) + m[1]
+        terms = {m: c for m, c in terms.items() if c}
+        if terms:
+            rest.append(Frac(self, self.ring.from_dict(terms), {}))
+        return self._sum(rest)
 
     def _reciprocal(self, base: sp.Expr) -> Frac:
         """``1 / base``, with the factorization of a polynomial ``base`` remembered
@@ -220,21 +258,21 @@ class FactoredField:
             if not self.roots:
                 if len(_FACTORED) > 20_000:
                     _FACTORED.clear()
-                _FACTORED[base] = [(self.factors[i].as_expr(*self.atoms), k)
+                _FACTORED[base] = [(self._as_expr(self.factors[i]), k)
                                    for i, k in found.items()]
-            return Frac(self, self.ring.ground_new(QQ.one / coeff), found)
+            return Frac(self, self.ring.constant(1 / coeff), found)
         den: dict[int, int] = {}
-        lc = QQ.one  # the leading coefficient of a product is the product of theirs
+        lc = fmpq(1)  # the leading coefficient of a product is the product of theirs
         for f_expr, k in hit:
             f = _normalised(self._convert(f_expr).num)
             i = self._register(f)
             den[i] = den.get(i, 0) + k
-            lc = lc * f.LC ** k
-        return Frac(self, self.ring.ground_new(lc / x.num.LC), den)
+            lc = lc * f.leading_coefficient() ** k
+        return Frac(self, self.ring.constant(lc / x.num.leading_coefficient()), den)
 
-    def _register(self, f: PolyElement) -> int:
+    def _register(self, f: fmpq_mpoly) -> int:
         """Index of the normalised irreducible factor ``f`` (added if new)."""
-        fkey = tuple(sorted(f.items()))
+        fkey = _key(f)
         i = self._factor_id.get(fkey)
         if i is None:
             i = self._factor_id[fkey] = len(self.factors)
@@ -242,34 +280,30 @@ class FactoredField:
         return i
 
     def _sum(self, terms: list[Frac]) -> Frac:
-        """Sum over the least common denominator, numerators added in one pass."""
+        """Sum over the least common denominator."""
+        if len(terms) == 1:
+            return terms[0]
         den: dict[int, int] = {}
         for t in terms:
             for i, k in t.den.items():
                 if k > den.get(i, 0):
                     den[i] = k
-        acc: dict = {}
-        zero = self.ring.domain.zero
+        acc = self.ring.from_dict({})
         for t in terms:
-            for m, c in self.lift(t.num, t.den, den).items():
-                v = acc.get(m, zero) + c
-                if v:
-                    acc[m] = v
-                else:
-                    acc.pop(m, None)
-        return Frac(self, self.ring.from_dict(acc) if acc else self.ring.zero, den)
+            acc.iadd(self.lift(t.num, t.den, den))
+        return Frac(self, acc, den)
 
     def sum(self, terms: list[Frac]) -> Frac:
-        return self._sum(terms) if terms else Frac(self, self.ring.zero, {})
+        return self._sum(terms) if terms else Frac(self, self.zero, {})
 
     # ------------------------------------------------------------ factors
-    def factor(self, p: PolyElement) -> tuple:
+    def factor(self, p: fmpq_mpoly) -> tuple:
         """``(c, {factor index: exponent})`` with ``p = c * prod(factor ** exponent)``."""
-        key = tuple(sorted(p.items()))
+        key = _key(p)
         hit = self._factored.get(key)
         if hit is not None:
             return hit
-        if not p:
+        if p.is_zero():
             raise ZeroDivisionError("division by zero")
         # divide out the factors already known (a power of a constraint determinant,
         # expanded), then factor only what is left
@@ -282,33 +316,33 @@ class FactoredField:
                     break
                 rest = q
                 known.append((f, 1))
-        _, parts = rest.factor_list() if rest.degrees() != (0,) * self.ring.ngens \
-            else (None, [])
+        parts = [] if rest.is_constant() else rest.factor()[1]
         den: dict[int, int] = {}
-        prod = self.ring.one
+        prod = self.one
         for f, k in known + list(parts):
             f = _normalised(f)
             i = self._register(f)
-            den[i] = den.get(i, 0) + k
-            prod = prod * f ** k
-        out = (p.LC / prod.LC, den)
+            den[i] = den.get(i, 0) + int(k)
+            prod = prod * f ** int(k)
+        out = (p.leading_coefficient() / prod.leading_coefficient(), den)
         self._factored[key] = out
         return out
 
-    def _power(self, i: int, k: int) -> PolyElement:
+    def _power(self, i: int, k: int) -> fmpq_mpoly:
         hit = self._powers.get((i, k))
         if hit is None:
             hit = self._powers[(i, k)] = self.factors[i] ** k
         return hit
 
-    def power_product(self, den: dict[int, int]) -> PolyElement:
-        out = self.ring.one
+    def power_product(self, den: dict[int, int]) -> fmpq_mpoly:
+        out = self.one
         for i, k in sorted(den.items()):
             if k:
                 out = out * self._power(i, k)
         return out
 
-    def lift(self, num: PolyElement, den: dict[int, int], target: dict[int, int]) -> PolyElement:
+    def lift(self, num: fmpq_mpoly, den: dict[int, int], target: dict[int, int]
+             ) -> fmpq_mpoly:
         """``num`` over ``den`` rewritten over the multiple ``target`` of ``den``."""
         for i, k in sorted(target.items()):
             extra = k - den.get(i, 0)
@@ -316,14 +350,11 @@ class FactoredField:
                 num = num * self._power(i, extra)
         return num
 
-    # ------------------------------------------------------------ back to SymPy
-    def reduced(self, x: Frac) -> tuple[PolyElement, PolyElement]:
-        """Numerator and denominator with the common factors divided out, both with
-        integer coefficients and no common content, the denominator's leading
-        coefficient positive."""
+    def cancel(self, x: Frac) -> Frac:
+        """``x`` with the denominator's factors that divide the numerator divided out."""
         num = x.num
-        if not num:
-            return self.ring.zero, self.ring.one
+        if not x.den or num.is_zero():
+            return x if x.den or not num.is_zero() else Frac(self, num, {})
         den = dict(x.den)
         for i in sorted(den):
             f = self.factors[i]
@@ -332,24 +363,44 @@ class FactoredField:
                 if q is None:
                     break
                 num, den[i] = q, den[i] - 1
-        d = self.power_product(den)
-        cn, num = num.clear_denoms()
-        cd, d = d.clear_denoms()
-        # num/d as given = (num' / cn) / (d' / cd) = (cd * num') / (cn * d')
-        num, d = num * self.ring.domain.convert(cd), d * self.ring.domain.convert(cn)
-        g = QQ.gcd(_content(num), _content(d))
-        if g != 1:
-            num, d = num.quo_ground(g), d.quo_ground(g)
-        if d.LC < 0:
-            num, d = -num, -d
-        return num, d
+        return Frac(self, num, {i: k for i, k in den.items() if k})
+
+    # ------------------------------------------------------------ back to SymPy
+    def reduced(self, x: Frac) -> tuple[fmpq_mpoly, fmpq_mpoly]:
+        """Numerator and denominator with the common factors divided out, both with
+        integer coefficients and no common content, the denominator's leading
+        coefficient positive."""
+        if x.num.is_zero():
+            return self.zero, self.one
+        x = self.cancel(x)
+        num = x.num
+        d = self.power_product(x.den)
+        # the one rational scale that makes both integer with no common content
+        coeffs = num.coeffs() + d.coeffs()
+        lcm = fmpz(1)
+        for c in coeffs:
+            lcm = lcm.lcm(c.q)
+        g = fmpz(0)
+        for c in coeffs:
+            g = g.gcd(c.p * (lcm // c.q))
+        scale = fmpq(lcm, g)
+        if d.leading_coefficient() < 0:
+            scale = -scale
+        return num * scale, d * scale
+
+    def _as_expr(self, p: fmpq_mpoly) -> sp.Expr:
+        """``p`` as a SymPy expression in the atoms."""
+        if p.is_zero():
+            return sp.S.Zero
+        rep = {m: _to_sympy(c) for m, c in p.terms()}
+        return expr_from_dict(rep, *self.atoms)
 
     def to_expr(self, x: Frac) -> sp.Expr:
         num, den = self.reduced(x)
         if not self.index:
-            return num.as_expr()
-        a = self.atoms
-        out = num.as_expr(*a) if den == self.ring.one else num.as_expr(*a) / den.as_expr(*a)
+            return sp.S.Zero if num.is_zero() else \
+                _to_sympy(num.leading_coefficient() / den.leading_coefficient())
+        out = self._as_expr(num) if den == self.one else self._as_expr(num) / self._as_expr(den)
         if len(_REDUCED) > 100_000:
             _REDUCED.clear()
         _REDUCED[out] = True
@@ -368,68 +419,32 @@ def is_reduced(e: sp.Expr) -> bool:
     return e in _REDUCED
 
 
-def exact_quotient(p: PolyElement, f: PolyElement) -> PolyElement | None:
-    """``p / f`` if ``f`` divides ``p`` exactly, else None.
-
-    Division with a heap of the remainder's monomials (largest first, lexicographic
-    order), so each step finds the leading term in logarithmic time where SymPy's
-    ``div`` searches the whole remainder; ``f`` is a small irreducible factor here.
-    """
-    import heapq
-
-    if not p:
+def exact_quotient(p: fmpq_mpoly, f: fmpq_mpoly) -> fmpq_mpoly | None:
+    """``p / f`` if ``f`` divides ``p`` exactly, else None (FLINT's exact division)."""
+    if p.is_zero():
         return p
-    if any(a < b for a, b in zip(p.degrees(), f.degrees(), strict=True)):
+    try:
+        return p / f
+    except DomainError:
         return None
-    if p.ring.order.alias != "lex":
-        q, r = p.div(f)
-        return None if r else q
-    lm_f, lc_f = f.LM, f.LC
-    rest_f = [(m, c) for m, c in f.items() if m != lm_f]
-    r = dict(p)
-    heap = [tuple(-a for a in m) for m in r]
-    heapq.heapify(heap)
-    quotient: dict = {}
-    pop, push = heapq.heappop, heapq.heappush
-    while heap:
-        m = tuple(-a for a in pop(heap))
-        c = r.pop(m, None)
-        if not c:
-            continue
-        shift = tuple(a - b for a, b in zip(m, lm_f, strict=True))
-        if min(shift) < 0:
-            return None
-        t = c / lc_f
-        quotient[shift] = t
-        for mf, cf in rest_f:
-            mm = tuple(a + b for a, b in zip(shift, mf, strict=True))
-            v = r.get(mm)
-            if v is None:
-                r[mm] = -t * cf
-                push(heap, tuple(-a for a in mm))
-            else:
-                v = v - t * cf
-                if v:
-                    r[mm] = v
-                else:
-                    del r[mm]
-    return p.ring.from_dict(quotient)
 
 
-def _content(p: PolyElement) -> object:
-    g = QQ.zero
-    for c in p.values():
-        g = QQ.gcd(g, c)
-    return g
+def _to_sympy(c: fmpq) -> sp.Rational:
+    return sp.Integer(int(c.p)) if c.q == 1 else sp.Rational(int(c.p), int(c.q))
 
 
-def _normalised(f: PolyElement) -> PolyElement:
+def _normalised(f: fmpq_mpoly) -> fmpq_mpoly:
     """``f`` primitive with integer coefficients and a positive leading coefficient."""
-    _, f = f.clear_denoms()
-    c = _content(f)
-    if c != 1:
-        f = f.quo_ground(c)
-    return -f if f.LC < 0 else f
+    lcm = fmpz(1)
+    coeffs = f.coeffs()
+    for c in coeffs:
+        lcm = lcm.lcm(c.q)
+    g = fmpz(0)
+    for c in coeffs:
+        g = g.gcd(c.p * (lcm // c.q))
+    scale = fmpq(lcm, g)
+    f = f * scale
+    return -f if f.leading_coefficient() < 0 else f
 
 
 class FracMatrix:

@@ -127,8 +127,52 @@ def solve_exact(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
         return sp.zeros(0, B.shape[1])
     if B.shape[1] == 0:
         return sp.zeros(A.shape[1], 0)
-    K, (dA, dB), back = _domain_matrices([A, B], field=True)
-    return _to_Matrix(dA.lu_solve(dB), K, back)
+    if A.shape[0] != A.shape[1]:
+        raise ValueError("solve_exact needs a square matrix")
+    try:  # factored denominators, FLINT polynomials (see .fractions)
+        f = FactoredField(list(A) + list(B))
+    except Unsupported:
+        K, (dA, dB), back = _domain_matrices([A, B], field=True)
+        return _to_Matrix(dA.lu_solve(dB), K, back)
+    return _eliminate(f, A, B).to_Matrix()
+
+
+def _eliminate(f: FactoredField, A: sp.Matrix, B: sp.Matrix) -> FracMatrix:
+    """``A^-1 B`` by Gauss-Jordan elimination over ``f``, sparse rows of ``[A | B]``.
+
+    The pivot of each column is the candidate with the shortest numerator (ties: the
+    first row), so the factors that the pivots' inverses bring in stay small; after each
+    step the denominator factors that divide an entry's numerator are divided out.
+    """
+    n, m = A.shape[0], B.shape[1]
+    rows: list[dict] = []
+    for i in range(n):
+        row = {j: f.convert(A[i, j]) for j in range(n) if A[i, j] != 0}
+        row.update({n + k: f.convert(B[i, k]) for k in range(m) if B[i, k] != 0})
+        rows.append({j: x for j, x in row.items() if x})
+    for c in range(n):
+        cands = [r for r in range(c, n) if c in rows[r]]
+        if not cands:
+            raise ZeroDivisionError("matrix is singular")
+        p = min(cands, key=lambda r: (len(rows[r][c].num), r))
+        rows[c], rows[p] = rows[p], rows[c]
+        inv = rows[c][c].inverse()
+        pivot = {j: f.cancel(x * inv) for j, x in rows[c].items() if j != c}
+        rows[c] = pivot
+        for r in range(n):
+            a = rows[r].pop(c, None) if r != c else None
+            if a is None:
+                continue
+            row = rows[r]
+            for j, x in pivot.items():
+                y = -(a * x)
+                y = f.cancel(row[j] + y) if j in row else f.cancel(y)
+                if y:
+                    row[j] = y
+                else:
+                    row.pop(j, None)
+    out = {i: {j - n: x for j, x in row.items() if j >= n} for i, row in enumerate(rows)}
+    return FracMatrix(f, (n, m), {i: r for i, r in out.items() if r})
 
 
 def solve_sparse(A: sp.Matrix, B: sp.Matrix) -> sp.Matrix:
