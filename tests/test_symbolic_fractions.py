@@ -99,3 +99,33 @@ def test_result_does_not_depend_on_the_hash_seed():
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env={**os.environ, "PYTHONHASHSEED": seed}, check=True)
     assert run.stdout.strip() == here["out"]
+
+
+def test_expressions_built_as_sympy_builds_them():
+    """The shortcut that turns a polynomial back into an expression (sorted terms,
+    ``_from_args``) gives the very expression ``Add(*[Mul(c, *powers)])`` does: equal,
+    same tree, same hash (else sums of such entries would not cancel); atoms whose
+    powers SymPy rewrites (``Abs(x)**2`` of a real x, ``exp``) take SymPy's way."""
+    from sympy.polys.polyutils import expr_from_dict
+
+    x = sp.Symbol("x", real=True)
+    cases = [
+        [a, b, sp.sin(lam), sp.cos(lam), sp.pi],
+        [x, sp.Abs(x), c],
+        [a, sp.exp(b), sp.E],
+    ]
+    for atoms in cases:
+        rng = __import__("random").Random(len(atoms))
+        terms = []
+        for _ in range(12):
+            coeff = sp.Rational(rng.randint(-9, 9) or 1, rng.randint(1, 4))
+            terms.append(coeff * sp.Mul(*[g ** rng.randint(0, 3) for g in atoms]))
+        expr = sp.Add(*terms) + 7
+        f = FactoredField([expr])
+        got = f.to_expr(f.convert(expr))
+        p = f.convert(expr).num
+        num, den = f.reduced(f.convert(expr))
+        want = expr_from_dict({m: sp.Rational(int(c.p), int(c.q)) for m, c in num.terms()},
+                              *f.atoms) / int(den.leading_coefficient())
+        assert got == want and sp.srepr(got) == sp.srepr(want) and hash(got) == hash(want)
+        assert sp.expand(got - expr) == 0 and not p.is_zero()

@@ -34,6 +34,7 @@ from collections.abc import Iterable
 import sympy as sp
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz
 from flint.utils.flint_exceptions import DomainError
+from sympy.core.basic import _args_sortkey
 from sympy.core.sorting import default_sort_key
 from sympy.polys.polyutils import expr_from_dict
 
@@ -168,6 +169,8 @@ class FactoredField:
         self._factored: dict = {}
         self._powers: dict = {}
         self._memo: dict = {}
+        self._plain: bool | None = None
+        self._atom_powers: dict = {}
 
     # ------------------------------------------------------------ conversion
     def convert(self, e: sp.Expr) -> Frac:
@@ -389,11 +392,52 @@ class FactoredField:
         return num * scale, d * scale
 
     def _as_expr(self, p: fmpq_mpoly) -> sp.Expr:
-        """``p`` as a SymPy expression in the atoms."""
+        """``p`` as a SymPy expression in the atoms.
+
+        Where SymPy's constructors would only sort (atoms that are symbols or
+        functions other than ``exp``: no powers to merge, no numbers to fold), the
+        terms are sorted here and built with ``_from_args``, the very expression
+        ``Add(*[Mul(c, *powers)])`` gives, without its generic flattening.
+        """
         if p.is_zero():
             return sp.S.Zero
-        rep = {m: _to_sympy(c) for m, c in p.terms()}
-        return expr_from_dict(rep, *self.atoms)
+        terms = p.terms()
+        if self._plain is None:
+            self._plain = not self.roots and not any(
+                isinstance(a, sp.exp) or a is sp.E for a in self.atoms)
+        if not self._plain:
+            return expr_from_dict({m: _to_sympy(c) for m, c in terms}, *self.atoms)
+        args = []
+        const = None
+        for m, c in terms:
+            coeff = _to_sympy(c)
+            factors = [self._atom_power(i, k) for i, k in enumerate(m) if k]
+            if not factors:
+                const = coeff
+                continue
+            if any(f is None for f in factors):  # a power SymPy rewrites (Abs(x)**2)
+                return expr_from_dict({m: _to_sympy(c) for m, c in terms}, *self.atoms)
+            if len(factors) > 1:
+                factors.sort(key=_args_sortkey)
+            if coeff is not sp.S.One:
+                factors.insert(0, coeff)
+            args.append(sp.Mul._from_args(factors, True) if len(factors) > 1 else factors[0])
+        args.sort(key=_args_sortkey)
+        if const is not None:
+            args.insert(0, const)
+        return sp.Add._from_args(args, True) if len(args) > 1 else args[0]
+
+    def _atom_power(self, i: int, k: int) -> sp.Expr | None:
+        """``atom_i ** k`` where SymPy keeps it a power of the atom, else None."""
+        key = (i, k)
+        hit = self._atom_powers.get(key, False)
+        if hit is False:
+            a = self.atoms[i]
+            hit = a if k == 1 else sp.Pow(a, k)
+            if k != 1 and not (hit.is_Pow and hit.base == a and hit.exp == k):
+                hit = None
+            self._atom_powers[key] = hit
+        return hit
 
     def to_expr(self, x: Frac) -> sp.Expr:
         num, den = self.reduced(x)
