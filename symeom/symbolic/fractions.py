@@ -57,8 +57,9 @@ def generators(exprs: Iterable[sp.Expr]) -> tuple[dict, dict]:
     for e in exprs:
         if e.is_Rational or e.is_Symbol:
             continue
-        pows |= {p for p in e.atoms(sp.Pow) if not p.exp.is_Integer}
-        funcs |= e.atoms(sp.Function, sp.NumberSymbol)
+        p, f, _ = _atoms_of(e)
+        pows |= p
+        funcs |= f
     gens: dict = {}
     subs: dict = {}
     for pw in sorted(pows, key=default_sort_key):
@@ -77,6 +78,37 @@ def generators(exprs: Iterable[sp.Expr]) -> tuple[dict, dict]:
                 gens[f] = sp.Dummy(f"g{len(gens)}")
             subs[f] = gens[f]
     return subs, {d: a for a, d in gens.items()}
+
+
+def _atoms_of(e: sp.Expr) -> tuple[frozenset, frozenset, frozenset]:
+    """``e``'s non-integer powers, functions and constants (``pi``), and free symbols,
+    in one walk of its tree (the same entries recur in many fields: a bounded memo)."""
+    hit = _ATOMS.get(e)
+    if hit is not None:
+        return hit
+    pows, funcs, symbols = set(), set(), set()
+    bound = False
+    for node in sp.preorder_traversal(e):
+        if node.is_Symbol:
+            symbols.add(node)
+        elif node.is_Pow:
+            if not node.exp.is_Integer:
+                pows.add(node)
+        elif isinstance(node, sp.Function | sp.NumberSymbol):
+            funcs.add(node)
+        elif getattr(node, "bound_symbols", None):
+            bound = True
+    if bound:  # an integral or a lambda (never in the derivation): the symbols the slow way
+        symbols = set(e.free_symbols)
+    hit = (frozenset(pows), frozenset(funcs), frozenset(symbols))
+    if len(_ATOMS) > 50_000:
+        _ATOMS.clear()
+    _ATOMS[e] = hit
+    return hit
+
+
+#: expression -> (non-integer powers, functions and constants, free symbols)
+_ATOMS: dict = {}
 
 
 class Frac:
@@ -152,7 +184,10 @@ class FactoredField:
         self.subs, self.back = generators(exprs)
         symbols: set = set()
         for e in exprs:
-            symbols |= e.free_symbols
+            if e.is_Symbol:
+                symbols.add(e)
+            elif not e.is_Rational:
+                symbols |= _atoms_of(e)[2]
         gens = sorted(symbols, key=default_sort_key) + list(self.back)
         # the atoms in place of their generators, for turning results back into expressions
         self.atoms = [self.back.get(g, g) for g in gens]

@@ -37,26 +37,55 @@ def generic_point(symbols: Iterable[sp.Symbol], seed: int = 20190101) -> dict:
     """
     out = {}
     for s in sorted(symbols, key=lambda s: s.name):
-        rng = random.Random(f"{seed}:{s.name}")
-        value = sp.Rational(rng.randint(7_000_001, 13_000_000), 10_000_019)
-        out[s] = -value if s.is_negative else value
+        value = _SYMBOL_VALUES.get((s, seed))
+        if value is None:
+            rng = random.Random(f"{seed}:{s.name}")
+            value = sp.Rational(rng.randint(7_000_001, 13_000_000), 10_000_019)
+            if len(_SYMBOL_VALUES) > 50_000:
+                _SYMBOL_VALUES.clear()
+            value = _SYMBOL_VALUES[(s, seed)] = -value if s.is_negative else value
+        out[s] = value
     return out
+
+
+#: (symbol, seed) -> its generic value; expression -> its value at the default point
+_SYMBOL_VALUES: dict = {}
+_VALUES: dict = {}
+
+
+def _generic_value(e: sp.Expr) -> sp.Expr:
+    """``e`` at the default generic point (the value of a symbol depends only on its
+    name and sign, so each expression's value is remembered; a bounded memo)."""
+    v = _VALUES.get(e)
+    if v is None:
+        symbols = e.free_symbols
+        v = e.xreplace(generic_point(symbols)) if symbols else e
+        if len(_VALUES) > 50_000:
+            _VALUES.clear()
+        _VALUES[e] = v
+    return v
 
 
 def _floats_of(vals: list) -> list[float]:
     """The values as floats (30 digits, then rounded), each distinct irrational one
-    evaluated once (a constraint Jacobian repeats a few hinge-axis radicals)."""
-    seen: dict = {}
+    evaluated once (a constraint Jacobian repeats a few hinge-axis radicals, and the
+    same Jacobian is tested with many candidate rows)."""
     out = []
     for v in vals:
         if v.is_Rational:
             out.append(float(v))
             continue
-        x = seen.get(v)
+        x = _FLOATS.get(v)
         if x is None:
-            x = seen[v] = complex(sp.N(v, 30)).real
+            if len(_FLOATS) > 50_000:
+                _FLOATS.clear()
+            x = _FLOATS[v] = complex(sp.N(v, 30)).real
         out.append(x)
     return out
+
+
+#: irrational value -> its float (a bounded memo)
+_FLOATS: dict = {}
 
 
 class GenericMatrix:
@@ -72,8 +101,9 @@ class GenericMatrix:
     def __init__(self, m: sp.Matrix, point: dict | None = None):
         self.shape = m.shape
         if point is None:
-            point = generic_point(m.free_symbols)
-        vals = [e.xreplace(point) if e.free_symbols else e for e in m]
+            vals = [e if e.is_Number else _generic_value(e) for e in m]
+        else:
+            vals = [e.xreplace(point) if e.free_symbols else e for e in m]
         if all(v.is_Rational for v in vals):
             self.exact = DomainMatrix([[sp.QQ(int(v.p), int(v.q))
                                         for v in vals[i * m.cols:(i + 1) * m.cols]]
