@@ -14,6 +14,12 @@ def skew(v: sp.Matrix) -> sp.Matrix:
     return sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
 
 
+def vanishes(e: sp.Expr) -> bool:
+    """Whether ``e`` is zero: as a rational function of its symbols and atoms (cheap),
+    else as ``simplify`` shows (trigonometric identities)."""
+    return e == 0 or sp.cancel(e) == 0 or sp.simplify(e) == 0
+
+
 def numeric_value(expr: sp.Expr) -> float:
     """The value of ``expr`` at a generic point of its symbols (see ``numeric_point``)."""
     expr = sp.sympify(expr)
@@ -56,6 +62,21 @@ def perpendicular_basis(unit: sp.Matrix) -> sp.Matrix:
     right-handed order; otherwise built from the coordinate axis least aligned
     with ``unit``.  Always ``unit . (n1 x n2) = +1``.
     """
+    key = tuple(unit)
+    hit = _BASES.get(key)
+    if hit is None:
+        hit = _BASES[key] = sp.ImmutableMatrix(_perpendicular_basis(unit))
+        if len(_BASES) > 10_000:
+            _BASES.clear()
+    return sp.Matrix(hit)
+
+
+#: unit vector -> its perpendicular basis (the same hinge or steering axis recurs in
+#: many items, and simplifying a symbolic basis costs a tenth of a second)
+_BASES: dict = {}
+
+
+def _perpendicular_basis(unit: sp.Matrix) -> sp.Matrix:
     comps = list(unit)
     zeros = [c == 0 for c in comps]
     if sum(zeros) == 2:

@@ -10,7 +10,7 @@ import sympy as sp
 
 from ..errors import InertiaError, ModelError
 from ._base import nonnegative
-from ._geometry import skew
+from ._geometry import skew, vanishes
 from .api import Condition, Context, Contribution, Inertia, Item, SignalNaming
 from .fields import NONNEGATIVE, argument, option, scalar, text, vector3
 
@@ -160,14 +160,14 @@ class Body(Item):
         if all(c == 0 for c in w):
             return
         J = self.inertia_matrix
-        if any(sp.simplify(e) != 0 for e in w.cross(J * w)):
+        if not all(vanishes(e) for e in w.cross(J * w)):
             raise ModelError(self.name, "angular_velocity must be along a principal axis of "
                                         "inertia (the body would not spin steadily)")
-        n2 = sp.simplify(w.dot(w))
+        n2 = sp.cancel(w.dot(w))
         P = sp.eye(3) - (w * w.T) / n2
         across = P * J * P
         iso = across - (across.trace() / 2) * P
-        if any(sp.simplify(e) != 0 for e in iso):
+        if not all(vanishes(e) for e in iso):
             raise ModelError(
                 self.name, "spins about an axis that is not an axis of symmetry: the moments "
                 "of inertia across the spin axis differ (or cannot be shown equal), and the "

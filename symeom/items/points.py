@@ -17,7 +17,7 @@ import sympy as sp
 
 from ..errors import ModelWarning
 from ._base import matrix
-from ._geometry import check_unit_axis, direction_rows
+from ._geometry import check_unit_axis, direction_rows, vanishes
 from ._hessians import point_hessian
 from .api import Constraint, Context, Contribution, Elastic, Item, Joint, Rows, point_rows
 from .fields import argument, body_pair, count, option, optional, scalar_pair, text, vector3
@@ -123,7 +123,7 @@ class RigidPoint(_PointItem):
             return
         for b, r in zip(self.bodies, radii, strict=True):
             w = ctx.body(b, self.name).angular_velocity
-            if any(c != 0 for c in w) and any(sp.simplify(c) != 0 for c in w.cross(r)):
+            if any(c != 0 for c in w) and not all(vanishes(c) for c in w.cross(r)):
                 rolling_without_axis(self.name, b, stacklevel=5)
                 return
 
