@@ -91,9 +91,9 @@ def derive(
         ``coordinates=["bob_pitch"]`` or ``"joints"`` for the angle (any
         independent choice gives the same dynamics, and the choice never
         depends on which parameters are symbols).  Joint coordinates also keep
-        symbolic results short: a fully symbolic bicycle takes about 15 s in the
-        default coordinates (a loaded 2-core machine) and 1.6 s in ``"joints"`` (A of
-        8.3 k operations); a
+        symbolic results short: a fully symbolic bicycle takes about 2 s in the
+        default coordinates (a fresh process on a loaded 2-core machine) and under 1 s
+        in ``"joints"`` (A of 8.3 k operations); a
         nonholonomic model whose default constraint map divides by symbolic lever
         arms gets a :class:`~symeom.errors.ModelWarning` that says so.
     speeds : list, optional
@@ -321,7 +321,7 @@ def _warn_if_long_map(system: System, asm: Assembly, part: Partition, limit: int
     warnings.warn(
         f"{system.name}: in the default coordinates ({', '.join(part.names)}) the "
         f"constraint map divides by symbolic lever arms ({ops} operations), so the "
-        f"nonholonomic reduction is slow (seconds) and its result long; {hint}",
+        f"nonholonomic results are long (and slower to derive); {hint}",
         ModelWarning, stacklevel=3)
 
 
