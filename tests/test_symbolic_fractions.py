@@ -19,7 +19,8 @@ import sys
 import sympy as sp
 
 from symeom.symbolic.blocks import canonical_sum
-from symeom.symbolic.fractions import FactoredField, FracMatrix, exact_quotient
+from symeom.symbolic.fraction_matrix import FracMatrix
+from symeom.symbolic.fractions import FactoredField, exact_quotient
 from symeom.symbolic.linalg import product, solve_sparse
 
 a, b, c, h, lam = sp.symbols("a b c h lam", positive=True)

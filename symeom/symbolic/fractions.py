@@ -34,11 +34,11 @@ from collections.abc import Iterable
 import sympy as sp
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz
 from flint.utils.flint_exceptions import DomainError
-from sympy.core.basic import _args_sortkey
 from sympy.core.sorting import default_sort_key
-from sympy.polys.polyutils import expr_from_dict
 
-__all__ = ["FactoredField", "Frac", "FracMatrix", "Unsupported", "generators", "is_reduced"]
+from .poly_expr import ExprBuilder, to_sympy
+
+__all__ = ["FactoredField", "Frac", "Unsupported", "generators", "is_reduced"]
 
 
 class Unsupported(Exception):
@@ -204,8 +204,7 @@ class FactoredField:
         self._factored: dict = {}
         self._powers: dict = {}
         self._memo: dict = {}
-        self._plain: bool | None = None
-        self._atom_powers: dict = {}
+        self._builder = ExprBuilder(self.atoms, self.roots)
 
     # ------------------------------------------------------------ conversion
     def convert(self, e: sp.Expr) -> Frac:
@@ -427,58 +426,14 @@ class FactoredField:
         return num * scale, d * scale
 
     def _as_expr(self, p: fmpq_mpoly) -> sp.Expr:
-        """``p`` as a SymPy expression in the atoms.
-
-        Where SymPy's constructors would only sort (atoms that are symbols or
-        functions other than ``exp``: no powers to merge, no numbers to fold), the
-        terms are sorted here and built with ``_from_args``, the very expression
-        ``Add(*[Mul(c, *powers)])`` gives, without its generic flattening.
-        """
-        if p.is_zero():
-            return sp.S.Zero
-        terms = p.terms()
-        if self._plain is None:
-            self._plain = not self.roots and not any(
-                isinstance(a, sp.exp) or a is sp.E for a in self.atoms)
-        if not self._plain:
-            return expr_from_dict({m: _to_sympy(c) for m, c in terms}, *self.atoms)
-        args = []
-        const = None
-        for m, c in terms:
-            coeff = _to_sympy(c)
-            factors = [self._atom_power(i, k) for i, k in enumerate(m) if k]
-            if not factors:
-                const = coeff
-                continue
-            if any(f is None for f in factors):  # a power SymPy rewrites (Abs(x)**2)
-                return expr_from_dict({m: _to_sympy(c) for m, c in terms}, *self.atoms)
-            if len(factors) > 1:
-                factors.sort(key=_args_sortkey)
-            if coeff is not sp.S.One:
-                factors.insert(0, coeff)
-            args.append(sp.Mul._from_args(factors, True) if len(factors) > 1 else factors[0])
-        args.sort(key=_args_sortkey)
-        if const is not None:
-            args.insert(0, const)
-        return sp.Add._from_args(args, True) if len(args) > 1 else args[0]
-
-    def _atom_power(self, i: int, k: int) -> sp.Expr | None:
-        """``atom_i ** k`` where SymPy keeps it a power of the atom, else None."""
-        key = (i, k)
-        hit = self._atom_powers.get(key, False)
-        if hit is False:
-            a = self.atoms[i]
-            hit = a if k == 1 else sp.Pow(a, k)
-            if k != 1 and not (hit.is_Pow and hit.base == a and hit.exp == k):
-                hit = None
-            self._atom_powers[key] = hit
-        return hit
+        """``p`` as a SymPy expression in the atoms (see :func:`.poly_expr.as_expr`)."""
+        return self._builder.build(p.terms()) if not p.is_zero() else sp.S.Zero
 
     def to_expr(self, x: Frac) -> sp.Expr:
         num, den = self.reduced(x)
         if not self.index:
             return sp.S.Zero if num.is_zero() else \
-                _to_sympy(num.leading_coefficient() / den.leading_coefficient())
+                to_sympy(num.leading_coefficient() / den.leading_coefficient())
         out = self._as_expr(num) if den == self.one else self._as_expr(num) / self._as_expr(den)
         if len(_REDUCED) > 100_000:
             _REDUCED.clear()
@@ -508,10 +463,6 @@ def exact_quotient(p: fmpq_mpoly, f: fmpq_mpoly) -> fmpq_mpoly | None:
         return None
 
 
-def _to_sympy(c: fmpq) -> sp.Rational:
-    return sp.Integer(int(c.p)) if c.q == 1 else sp.Rational(int(c.p), int(c.q))
-
-
 def _normalised(f: fmpq_mpoly) -> fmpq_mpoly:
     """``f`` primitive with integer coefficients and a positive leading coefficient."""
     lcm = fmpz(1)
@@ -524,67 +475,3 @@ def _normalised(f: fmpq_mpoly) -> fmpq_mpoly:
     scale = fmpq(lcm, g)
     f = f * scale
     return -f if f.leading_coefficient() < 0 else f
-
-
-class FracMatrix:
-    """A sparse matrix of :class:`Frac` (rows of ``{column: entry}``), for products."""
-
-    __slots__ = ("field", "shape", "rows")
-
-    def __init__(self, field: FactoredField, shape: tuple[int, int], rows: dict):
-        self.field, self.shape, self.rows = field, shape, rows
-
-    @classmethod
-    def from_matrix(cls, field: FactoredField, m: sp.Matrix) -> FracMatrix:
-        rows: dict = {}
-        for (i, j), e in m.todok().items():
-            if e != 0:
-                rows.setdefault(i, {})[j] = field.convert(e)
-        return cls(field, m.shape, rows)
-
-    def __mul__(self, other: FracMatrix) -> FracMatrix:
-        if self.shape[1] != other.shape[0]:
-            raise ValueError("matrix shapes do not match")
-        out: dict = {}
-        for i, row in self.rows.items():
-            terms: dict = {}
-            for k, a in row.items():
-                for j, b in other.rows.get(k, {}).items():
-                    terms.setdefault(j, []).append(a * b)
-            entries = {j: self.field.sum(ts) for j, ts in terms.items()}
-            entries = {j: x for j, x in entries.items() if x}
-            if entries:
-                out[i] = entries
-        return FracMatrix(self.field, (self.shape[0], other.shape[1]), out)
-
-    def __add__(self, other: FracMatrix) -> FracMatrix:
-        if self.shape != other.shape:
-            raise ValueError("matrix shapes do not match")
-        out = {i: dict(r) for i, r in self.rows.items()}
-        for i, row in other.rows.items():
-            mine = out.setdefault(i, {})
-            for j, b in row.items():
-                x = mine[j] + b if j in mine else b
-                if x:
-                    mine[j] = x
-                else:
-                    mine.pop(j, None)
-        return FracMatrix(self.field, self.shape, {i: r for i, r in out.items() if r})
-
-    def __neg__(self) -> FracMatrix:
-        return FracMatrix(self.field, self.shape,
-                          {i: {j: -x for j, x in r.items()} for i, r in self.rows.items()})
-
-    def transpose(self) -> FracMatrix:
-        out: dict = {}
-        for i, row in self.rows.items():
-            for j, x in row.items():
-                out.setdefault(j, {})[i] = x
-        return FracMatrix(self.field, (self.shape[1], self.shape[0]), out)
-
-    def to_Matrix(self) -> sp.Matrix:
-        out = sp.zeros(*self.shape)
-        for i, row in self.rows.items():
-            for j, x in row.items():
-                out[i, j] = self.field.to_expr(x)
-        return out

@@ -26,7 +26,8 @@ from sympy.polys.constructor import construct_domain
 from sympy.polys.domains.domain import Domain
 from sympy.polys.matrices import DomainMatrix
 
-from .fractions import FactoredField, FracMatrix, Unsupported, generators
+from .fraction_matrix import FracMatrix
+from .fractions import FactoredField, Unsupported, generators
 
 __all__ = [
     "Field", "UnionFind", "field_of", "product",
