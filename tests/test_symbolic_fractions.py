@@ -19,7 +19,8 @@ import sys
 import sympy as sp
 
 from symeom.symbolic.blocks import canonical_sum
-from symeom.symbolic.fractions import FactoredField, FracMatrix, exact_quotient
+from symeom.symbolic.fraction_matrix import FracMatrix
+from symeom.symbolic.fractions import FactoredField, exact_quotient
 from symeom.symbolic.linalg import product, solve_sparse
 
 a, b, c, h, lam = sp.symbols("a b c h lam", positive=True)
@@ -65,12 +66,11 @@ def test_products_equal_sympy_matrix_products():
 
 
 def test_exact_quotient():
-    from sympy.polys.domains import QQ
-    from sympy.polys.rings import ring
+    from flint import fmpq, fmpq_mpoly_ctx
 
-    _, x, y, z = ring("x y z", QQ)
+    x, y, z = fmpq_mpoly_ctx.get(("x", "y", "z"), "lex").gens()
     f = x * y - 3 * z + 1
-    g = x ** 3 + y * z ** 2 - QQ(1, 2)
+    g = x ** 3 + y * z ** 2 - fmpq(1, 2)
     assert exact_quotient(f * g, f) == g
     assert exact_quotient(f * g * f, f) == f * g
     assert exact_quotient(f * g + 1, f) is None
@@ -100,3 +100,33 @@ def test_result_does_not_depend_on_the_hash_seed():
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env={**os.environ, "PYTHONHASHSEED": seed}, check=True)
     assert run.stdout.strip() == here["out"]
+
+
+def test_expressions_built_as_sympy_builds_them():
+    """The shortcut that turns a polynomial back into an expression (sorted terms,
+    ``_from_args``) gives the very expression ``Add(*[Mul(c, *powers)])`` does: equal,
+    same tree, same hash (else sums of such entries would not cancel); atoms whose
+    powers SymPy rewrites (``Abs(x)**2`` of a real x, ``exp``) take SymPy's way."""
+    from sympy.polys.polyutils import expr_from_dict
+
+    x = sp.Symbol("x", real=True)
+    cases = [
+        [a, b, sp.sin(lam), sp.cos(lam), sp.pi],
+        [x, sp.Abs(x), c],
+        [a, sp.exp(b), sp.E],
+    ]
+    for atoms in cases:
+        rng = __import__("random").Random(len(atoms))
+        terms = []
+        for _ in range(12):
+            coeff = sp.Rational(rng.randint(-9, 9) or 1, rng.randint(1, 4))
+            terms.append(coeff * sp.Mul(*[g ** rng.randint(0, 3) for g in atoms]))
+        expr = sp.Add(*terms) + 7
+        f = FactoredField([expr])
+        got = f.to_expr(f.convert(expr))
+        p = f.convert(expr).num
+        num, den = f.reduced(f.convert(expr))
+        want = expr_from_dict({m: sp.Rational(int(c.p), int(c.q)) for m, c in num.terms()},
+                              *f.atoms) / int(den.leading_coefficient())
+        assert got == want and sp.srepr(got) == sp.srepr(want) and hash(got) == hash(want)
+        assert sp.expand(got - expr) == 0 and not p.is_zero()
