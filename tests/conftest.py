@@ -8,7 +8,13 @@ import io
 import os
 from pathlib import Path
 
-import pytest
+# One BLAS thread, set before NumPy loads OpenBLAS: the tests' matrices are small, and on a
+# loaded 2-core machine OpenBLAS's threads wait on each other (a QR of the A-arm car's
+# constraint Jacobian took 1-21 s instead of 0.13 s)
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import pytest  # noqa: E402
 
 
 @pytest.fixture(scope="session", autouse=True)

@@ -16,8 +16,12 @@ from collections.abc import Iterable, Sequence
 
 import sympy as sp
 from flint import fmpq
-from sympy.core.basic import _args_sortkey
 from sympy.polys.polyutils import expr_from_dict
+
+try:  # SymPy's own argument order (private: where a release moves it, SymPy's way only)
+    from sympy.core.basic import _args_sortkey
+except ImportError:  # pragma: no cover - depends on the SymPy release
+    _args_sortkey = None
 
 __all__ = ["ExprBuilder", "to_sympy"]
 
@@ -39,8 +43,8 @@ class ExprBuilder:
 
     def __init__(self, atoms: Sequence[sp.Expr], roots: bool):
         self.atoms = list(atoms)
-        self.plain = not roots and not any(isinstance(a, sp.exp) or a is sp.E
-                                           for a in self.atoms)
+        self.plain = _args_sortkey is not None and not roots and not any(
+            isinstance(a, sp.exp) or a is sp.E for a in self.atoms)
         self._powers: dict = {}
 
     def build(self, terms: Iterable[tuple[tuple[int, ...], fmpq]]) -> sp.Expr:
