@@ -34,7 +34,7 @@ from scipy.optimize import linear_sum_assignment
 
 from symeom.numeric import NumericEquations
 
-MATRICES = ("M", "C", "K", "F", "G", "R", "S", "Cq", "Cv", "Ca", "D")
+MATRICES = ("M", "C", "K", "F", "G", "R", "S", "Fq", "Cq", "Cv", "Ca", "D")
 
 
 def _float(m: sp.Matrix) -> np.ndarray:

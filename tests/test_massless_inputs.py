@@ -10,7 +10,9 @@ so ``z = (f + k2 x) / (c s + k2)`` and
 ``x / f = k2 / ((m s^2 + k1 + k2)(c s + k2) - k2^2)``,
 ``z / f = (m s^2 + k1 + k2) / (same)``, and the node's rate reads the input at once:
 ``z' / f -> 1 / c`` at high frequency (a feedthrough).  An acceleration reading of
-the node would need the input's rate: refused.
+the node would need the input's rate: refused.  Both paths, the exact one
+(:func:`symeom.derive`) and the float one (:func:`symeom.numeric.derive_numeric`), are
+checked against these.
 """
 
 from __future__ import annotations
@@ -20,6 +22,14 @@ import pytest
 
 import symeom
 from symeom import Actuator, Body, FlexPoint, RigidPoint, Sensor, System
+from symeom.numeric import derive_numeric
+
+BOTH_PATHS = pytest.mark.parametrize("derive", [symeom.derive, derive_numeric],
+                                     ids=["exact", "float"])
+
+
+def _floats(m) -> np.ndarray:
+    return np.array(m.evalf() if hasattr(m, "evalf") else m, dtype=float)
 
 m, k1, k2, c = 2.0, 300.0, 500.0, 40.0
 
@@ -53,9 +63,10 @@ def hand(s):
     return np.array([k2 / den, (m * s**2 + k1 + k2) / den, s * (m * s**2 + k1 + k2) / den])
 
 
-def test_transfer_functions_and_roots_by_hand():
-    eqs = symeom.derive(node_system())
-    Fq = np.array(eqs.Fq.evalf(), dtype=float).ravel()  # the node's rate per unit force
+@BOTH_PATHS
+def test_transfer_functions_and_roots_by_hand(derive):
+    eqs = derive(node_system())
+    Fq = _floats(eqs.Fq).ravel()  # the node's rate per unit force
     np.testing.assert_allclose(np.sort(Fq), [0, 1 / c], atol=1e-15)
     ss = eqs.compile().state_space()
     for s in (0.0, 3.0j, 2.0 + 40.0j, 1e4j):
@@ -75,12 +86,14 @@ def test_symbolic_state_space_equals_the_compiled_one():
         np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)
 
 
-def test_an_acceleration_reading_of_the_pushed_node_is_refused():
+@BOTH_PATHS
+def test_an_acceleration_reading_of_the_pushed_node_is_refused(derive):
     with pytest.raises(symeom.ModelError, match="z_acc.*acceleration of a massless"):
-        symeom.derive(node_system(acceleration=True))
+        derive(node_system(acceleration=True))
 
 
-def test_an_undamped_massless_node_is_condensed_and_a_damped_one_is_first_order():
+@BOTH_PATHS
+def test_an_undamped_massless_node_is_condensed_and_a_damped_one_is_first_order(derive):
     """A second massless node B hangs between node A (spring k3) and the ground (k4),
     undamped: it follows A quasi-statically, ``z_B = k3 z_A / (k3 + k4)``, and A sees
     the series rate ``ks = k3 k4 / (k3 + k4)`` to the ground besides its damper:
@@ -94,7 +107,7 @@ def test_an_undamped_massless_node_is_condensed_and_a_damped_one_is_first_order(
         s.add(FlexPoint(name, pair, (0, 0, 3), forces=1, moments=0, axis=(0, 0, 1),
                         stiffness=(k, 0)))
     s.add(Sensor("zB", ("ground", "node B"), ((0, 0, 0), (0, 0, 1))))
-    eqs = symeom.derive(s)
+    eqs = derive(s)
     ks = k3 * k4 / (k3 + k4)
     ss = eqs.compile().state_space()
     for p in (0.0, 3.0j, 2.0 + 40.0j):

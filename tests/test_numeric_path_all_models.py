@@ -13,9 +13,10 @@ not depend on the convention) every item's preload to 1e-9 of the largest
 presets of a model are compared too.
 
 Pairs another test already compares are listed in :data:`COVERED` with that test
-(checked to exist), so that no derivation runs twice; models the float path
-refuses by design are listed in :data:`REFUSED` with the reason and checked to be
-refused with the documented error, while the exact path derives them.
+(checked to exist), so that no derivation runs twice.  The float path refuses no
+model: inputs on first-order massless coordinates (``Fq``) and massless coordinates
+damped in some directions only are reduced as in the exact path
+(``symeom/numeric/floatpath/massless.py``).
 """
 
 from __future__ import annotations
@@ -54,35 +55,6 @@ COVERED: dict[tuple[str, str], str] = {
         "test_eom_samples_full_car_a_arm_diff::test_float_path_equals_exact_path",
     ("eom_samples.full_car_steering", "consistent"):  # in its chosen coordinates
         "test_eom_samples_full_car_steering::test_float_path_equals_exact_path",
-}
-
-_FIRST_ORDER = (r"an input acts directly on the damped massless coordinate\(s\) {}: that "
-                r"makes them first-order coordinates driven by the input")
-
-#: (model, convention) -> (error, message pattern, reason).  The float path's massless
-#: reduction (``symeom/numeric/floatpath/derive.py``, ``_massless``) has no ``Fq`` and
-#: no split of partly damped massless coordinates; the exact path
-#: (``symeom/symbolic/massless.py``) has both.
-REFUSED: dict[tuple[str, str], tuple[type[Exception], str, str]] = {
-    **{("eom_samples.yaw_plane_flex_steer", c): (
-        symeom.ModelError, _FIRST_ORDER.format("'front_wheel_y', 'rear_wheel_y'"),
-        "the steer input (a lateral force at the front tyre) acts on the massless wheels, "
-        "held by the flex springs and damped by the tyres: first-order coordinates driven "
-        "by the input (the exact path's Fq)")
-       for c in CONVENTIONS},
-    **{("eom_samples.yaw_plane_roll_steer", c): (
-        symeom.ModelError, _FIRST_ORDER.format("'chassis_roll'"),
-        "the steer input's lateral force, on the massless wheels hinged to the chassis, "
-        "acts on the chassis roll (no roll inertia), held by the roll stiffness and "
-        "damped by the tyres: a first-order coordinate driven by the input (Fq)")
-       for c in CONVENTIONS},
-    **{("eom_samples.yaw_plane_flex_roll_steer", c): (
-        symeom.ModelError,
-        r"the massless coordinate\(s\) 'chassis_roll', 'front_wheel_y', 'rear_wheel_y' are "
-        r"damped in some directions only: not supported",
-        "massless roll and wheels, damped in some combinations only (the exact path "
-        "condenses the undamped ones first)")
-       for c in CONVENTIONS},
 }
 
 #: Near-zero roots compared by count below this fraction of the spectral radius
@@ -130,13 +102,7 @@ def _assert_test_exists(reference: str) -> None:
 
 
 def check_pair(name: str, system, convention: str) -> None:
-    """The two paths on one model in one convention, or the documented refusal."""
-    if (name, convention) in REFUSED:
-        error, match, _ = REFUSED[name, convention]
-        with pytest.raises(error, match=match):
-            _quiet(derive_numeric, system, convention=convention)
-        assert _quiet(symeom.derive, system, convention=convention).M.rows > 0
-        return
+    """The two paths on one model in one convention."""
     exact = _quiet(symeom.derive, system, convention=convention)
     num = _quiet(derive_numeric, system, convention=convention)
     assert_same(exact, num, relative_to="norm", zero_roots=ZERO_ROOTS.get(name, 1e-4))
@@ -162,8 +128,7 @@ PRELOADS_COVERED = {"eom_samples.full_car_a_arm", "eom_samples.full_car_a_arm_di
 
 
 @pytest.mark.parametrize("name", _params(
-    n for n in catalog.model_names() if n not in PRELOADS_COVERED
-    and (n, _own_convention(n)) not in REFUSED))
+    n for n in catalog.model_names() if n not in PRELOADS_COVERED))
 def test_preloads_equal(name):
     """Every item's static preload, float path against the exact statics
     (``symeom.symbolic.preload``), once per model: the static problem does not depend on
@@ -191,7 +156,6 @@ def test_presets(name, preset):
 
 def test_the_lists_name_installed_models():
     names = set(catalog.model_names())
-    for listed in (COVERED, REFUSED):
-        assert {n for n, _ in listed} <= names
+    assert {n for n, _ in COVERED} <= names
     assert set(ZERO_ROOTS) | SLOW | UNLOADED | PRELOADS_COVERED <= names
     assert len(PRESET_CASES) >= 11  # half_car_wings A-J, truck_trailer_fin's snaking

@@ -27,12 +27,12 @@ from ...errors import (
 )
 from ...symbolic.assembly import signal_name
 from ...symbolic.derivation import CONVENTIONS, _body_of, _unit_of
-from ...symbolic.massless import refuse_all_massless
 from ...symbolic.near_redundancy import velocity_near_redundancy
 from ...symbolic.nominal import describe_motion, follows_constraints, nominal_motion_error
 from ...symbolic.reduction import CoordinateSpec, default_preference, redundancy_message
 from .assembly import FloatAssembly, NotANumber, as_float, float_assembly
 from .equations import NumericEquations
+from .massless import eliminate_massless
 from .rank import independent_rows, is_negligible, rank
 from .reduction import float_partition, select_speeds
 from .statics import FloatStatics
@@ -136,18 +136,15 @@ def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] 
     body_of = lambda c: _body_of(asm, c)  # noqa: E731
     massless = {b.name for b in asm.bodies if b.mass == 0}
     q_names = part.names
-    quasi = _massless(M, M_terms, C, K, F, G, q_names, bool(fa.nonholonomic), body_of)
-    if quasi is not None:
-        q_names, v_names, P, R, S, M, C, K, F, G, Hu = quasi
+    red = eliminate_massless(M, M_terms, C, K, F, G, q_names, bool(fa.nonholonomic), body_of)
+    Fq = None
+    if red is not None:
+        q_names, v_names, Fq = red.coordinates, red.speeds, red.Fq
+        M, C, K, F, G, R, S = red.M, red.C, red.K, red.F, red.G, red.R, red.S
         _check_mass(M, [v[: -len("_dot")] for v in v_names], body_of, massless)
-        if P.shape[0] == P.shape[1]:
-            R_all, S_all = R, S
-        else:
-            R_all, S_all = np.zeros((P.shape[0], P.shape[0])), P
-        Cq, Cv, Ca, Dm = _outputs(fa, T, R_all, S_all)
-        if Hu is not None:
-            Dm = Dm + _static_feedthrough(fa, T, Hu, Cq)
-        Cq = Cq @ P
+        Cq, Cv, Ca, Dm = _outputs(fa, T, R, S, red.P, Fq)
+        if red.H is not None:
+            Dm = Dm + _static_feedthrough(fa, T, red.H)
     else:
         _check_mass(M, q_names, body_of, massless)
         if fa.nonholonomic:
@@ -161,7 +158,7 @@ def _derive(system: Any, convention: str, coordinates: Sequence[CoordinateSpec] 
         name=system.name, convention=convention, coordinates=list(q_names),
         speeds=list(v_names), inputs=[signal_name(a.name) for a in fa.inputs],
         outputs=[signal_name(s.name) for s in fa.outputs],
-        M=M, C=C, K=K, F=F, G=G, R=R, S=S, Cq=Cq, Cv=Cv, Ca=Ca, D=Dm,
+        M=M, C=C, K=K, F=F, G=G, R=R, S=S, Cq=Cq, Cv=Cv, Ca=Ca, D=Dm, Fq=Fq,
         input_units=[a.record.units for a in fa.inputs],
         output_units=[s.record.units for s in fa.outputs],
         coordinate_units=[_unit_of(c) for c in q_names],
@@ -179,9 +176,13 @@ def _inputs(fa: FloatAssembly, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return F, G
 
 
-def _outputs(fa: FloatAssembly, T: np.ndarray, R: np.ndarray, S: np.ndarray
+def _outputs(fa: FloatAssembly, T: np.ndarray, R: np.ndarray, S: np.ndarray,
+             P: np.ndarray | None = None, Fq: np.ndarray | None = None
              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    nq, nv = T.shape[1], S.shape[1]
+    """``Cq, Cv, Ca, D`` of the sensors with ``q' = R q + S v (+ Fq u)``, the readings
+    taken in all coordinates ``q_all = P q`` (the exact path's ``_outputs``; the static
+    deflection ``H u`` of condensed coordinates is :func:`_static_feedthrough`'s)."""
+    nq, nv = R.shape[1], S.shape[1]
     ny, nu = len(fa.outputs), len(fa.inputs)
     Cq, Cv, Ca, D = np.zeros((ny, nq)), np.zeros((ny, nv)), np.zeros((ny, nv)), np.zeros((ny, nu))
     act = [a.name for a in fa.inputs]
@@ -191,20 +192,35 @@ def _outputs(fa: FloatAssembly, T: np.ndarray, R: np.ndarray, S: np.ndarray
         cV = None
         if rec.frame == "body" and it.vrows is not None:
             cV = (-float(as_float(rec.gain)) * (it.vrows @ T)).sum(axis=0)
+        if P is not None:
+            cT = cT @ P
+            cV = cV @ P if cV is not None else None
         if rec.order == 1:
             Cq[i] = cT
         elif rec.order == 2:
             Cq[i], Cv[i] = cT @ R, cT @ S
             if cV is not None:
                 Cq[i] += cV
+            if Fq is not None:
+                D[i] += cT @ Fq
         else:
+            if Fq is not None:
+                size = float(np.abs(cT).max(initial=0.0)) * float(np.abs(Fq).max())
+                if not is_negligible(cT @ Fq, size):
+                    raise ModelError(it.name, "reads the acceleration of a massless "
+                                              "coordinate that an input moves directly (it "
+                                              "would need the input's rate): read a position "
+                                              "there, or give the body mass")
+                D[i] += cT @ R @ Fq
+                if cV is not None:
+                    D[i] += cV @ Fq
             Ca[i] = cT @ S
             Cq[i], Cv[i] = cT @ R @ R, cT @ R @ S
             if cV is not None:
                 Cq[i] += cV @ R
                 Cv[i] += cV @ S
         if rec.actuator is not None:
-            D[i, act.index(rec.actuator)] = float(as_float(rec.actuator_gain))
+            D[i, act.index(rec.actuator)] += float(as_float(rec.actuator_gain))
     return Cq, Cv, Ca, D
 
 
@@ -264,103 +280,24 @@ def _nonholonomic(system: Any, fa: FloatAssembly, T: np.ndarray, q_names: list[s
             S.T @ G)
 
 
-def _static_feedthrough(fa: FloatAssembly, T: np.ndarray, Hu: np.ndarray, Cq_all: np.ndarray
-                        ) -> np.ndarray:
-    """``D`` of the outputs from the static deflection ``q_all = P q + Hu u`` of a massless
-    coordinate an input acts on (the exact path's ``_static_feedthrough``)."""
-    _, Cv, Ca, _ = _outputs(fa, T, np.zeros((Hu.shape[0], Hu.shape[0])), Hu)
-    out_size = max(float(np.abs(Cq_all).max(initial=0.0)), float(np.abs(Cv).max(initial=0.0)),
-                   float(np.abs(Ca).max(initial=0.0)))
-    size = out_size * float(np.abs(Hu).max(initial=0.0))
+def _static_feedthrough(fa: FloatAssembly, T: np.ndarray, H: np.ndarray) -> np.ndarray:
+    """``D`` of the outputs from the static deflection ``q_all = P q + H u`` of condensed
+    massless coordinates an input moves: a position reading gets its part ``H u``; a
+    reading of its rate is refused (the exact path's rule in ``_outputs``)."""
+    n = H.shape[0]
+    # with R = 0: Cq holds a position reading's row (cT, or cV of a body-frame rate), and
+    # Cv, Ca the rate and acceleration readings' rows times H
+    Cq0, Cv0, Ca0, _ = _outputs(fa, T, np.zeros((n, n)), H)
+    _, raw_v, raw_a, _ = _outputs(fa, T, np.zeros((n, n)), np.eye(n))
+    rows = max(float(np.abs(Cq0).max(initial=0.0)), float(np.abs(raw_v).max(initial=0.0)),
+               float(np.abs(raw_a).max(initial=0.0)))
+    size = rows * float(np.abs(H).max(initial=0.0))
     for i, it in enumerate(fa.outputs):
-        if not (is_negligible(Cv[i], size) and is_negligible(Ca[i], size)):
+        if not (is_negligible(Cv0[i], size) and is_negligible(Ca0[i], size)):
             raise ModelError(it.name, "reads the rate of a massless coordinate that an input "
                                       "moves directly (it would need the input's rate): read "
                                       "a position there, or give the body mass")
-    return Cq_all @ Hu
-
-
-def _refuse_all_massless(C: np.ndarray, K: np.ndarray, names: list[str],
-                         body_of: Callable[[str], str | None]) -> None:
-    """The exact path's refusal of a system in which no coordinate has mass, in floats."""
-    free = [names[i] for i in range(C.shape[0]) if not np.any(C[i]) and not np.any(K[i])]
-    refuse_all_massless(free, names, all_damped=rank(C) == C.shape[0],
-                        has_stiffness=bool(np.any(K)), body_of=body_of)
-
-
-def _massless(M: np.ndarray, M_terms: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray,
-              G: np.ndarray, names: list[str], nonholonomic: bool,
-              body_of: Callable[[str], str | None]) -> tuple[Any, ...] | None:
-    """The float form of :func:`symeom.symbolic.massless.eliminate_massless`: ``(q_names,
-    v_names, P, R, S, M, C, K, F, G, Hu)`` or None (``Hu``: the static deflection of
-    condensed coordinates by the inputs, ``q_all = P q + Hu u``, or None).
-
-    A coordinate is massless when its row and column of ``M`` are zero to rounding
-    relative to the terms they were summed from (``M_terms``, the same sums of absolute
-    values), so that a small mass is a mass, whatever the other bodies weigh."""
-    def negligible(i: int) -> bool:
-        size = max(float(M_terms[i].max(initial=0.0)), float(M_terms[:, i].max(initial=0.0)))
-        return size == 0.0 or (is_negligible(M[i], size) and is_negligible(M[:, i], size))
-
-    Z = [i for i in range(M.shape[0]) if negligible(i)]
-    if not Z:
-        return None
-    if len(Z) == M.shape[0]:
-        _refuse_all_massless(C, K, names, body_of)
-    X = [i for i in range(M.shape[0]) if i not in Z]
-    label = ", ".join(repr(names[i]) for i in Z)
-    if nonholonomic:
-        raise ModelError(None, f"massless coordinate(s) {label} together with nonholonomic "
-                               "constraints are not supported: give the body a mass, or "
-                               "constrain the coordinate")
-    fscale = max(float(np.abs(np.hstack([F, G])).max(initial=0.0)), 1e-300)
-    forced = not is_negligible(F[Z], fscale)
-    if not is_negligible(G[Z], fscale):
-        raise ModelError(None, f"the rate of an input acts directly on the massless "
-                               f"coordinate(s) {label} (an inerter or damper actuator): its "
-                               "motion would follow the input's rate; not supported: move "
-                               "the actuator to a body with mass")
-    n = M.shape[0]
-    Czz = C[np.ix_(Z, Z)]
-    cscale = max(float(np.abs(C).max(initial=0.0)), 1e-300)
-    if Czz.size and rank(Czz) == len(Z):
-        if forced:
-            raise ModelError(None, f"an input acts directly on the damped massless "
-                                   f"coordinate(s) {label}: that makes them first-order "
-                                   "coordinates driven by the input (z' = ... + u), which "
-                                   "the kinematic form q' = R q + S v cannot express; move "
-                                   "the actuator to a body with mass, or give them mass")
-        sol = np.linalg.solve(Czz, -np.hstack([C[np.ix_(Z, X)], K[Z]]))
-        Sz, Rz = sol[:, : len(X)], sol[:, len(X):]
-        R, S = np.zeros((n, n)), np.zeros((n, len(X)))
-        S[X, np.arange(len(X))] = 1.0
-        R[Z], S[Z] = Rz, Sz
-        Cxz = C[np.ix_(X, Z)]
-        return (list(names), [f"{names[i]}_dot" for i in X], np.eye(n), R, S,
-                M[np.ix_(X, X)], C[np.ix_(X, X)] + Cxz @ Sz, K[X] + Cxz @ Rz, F[X], G[X], None)
-    if is_negligible(C[Z], cscale) and is_negligible(C[:, Z], cscale):
-        Kzz = K[np.ix_(Z, Z)]
-        if rank(Kzz) < len(Z):
-            free = [names[i] for i in Z if not np.any(K[i])] or [names[Z[0]]]
-            raise UnderconstrainedError(
-                body_of(free[0]), f"massless body with coordinate '{free[0]}' that neither the "
-                                  "constraints nor any stiffness or damping determine: "
-                                  "constrain it, or give it mass")
-        P = np.zeros((n, len(X)))
-        P[X, np.arange(len(X))] = 1.0
-        sol = np.linalg.solve(Kzz, np.hstack([-K[np.ix_(Z, X)], F[Z]]))
-        P[Z] = sol[:, : len(X)]
-        Hu = None
-        Fx = P.T @ F
-        if forced:  # q_all = P q + Hu u: the bodies feel F_x - K_xz Kzz^-1 F_z
-            Hu = np.zeros((n, F.shape[1]))
-            Hu[Z] = sol[:, len(X):]
-            Fx = F[X] - K[np.ix_(X, Z)] @ Hu[Z]
-        return ([names[i] for i in X], [f"{names[i]}_dot" for i in X], P,
-                np.zeros((len(X), len(X))), np.eye(len(X)), P.T @ M @ P, P.T @ C @ P,
-                P.T @ K @ P, Fx, P.T @ G, Hu)
-    raise ModelError(None, f"the massless coordinate(s) {label} are damped in some directions "
-                           "only: not supported; give them mass, or damping in every direction")
+    return Cq0 @ H
 
 
 def _check_mass(M: np.ndarray, coordinates: list[str], body_of: Callable[[str], str | None],
