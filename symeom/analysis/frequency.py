@@ -111,13 +111,17 @@ def evaluate_transfer(
             CV = C @ V  # S + (p, n)
             WB = W @ B  # S + (n, m)
             p, m = CV.shape[-2], WB.shape[-1]
-            # residues R[i, j, k] = CV[i, k] WB[k, j], flattened to (p m, n) for one matmul
-            R = (CV[..., :, None, :] * np.swapaxes(WB, -1, -2)[..., None, :, :])
-            H = np.subtract(s, lam[..., :, None])  # S + (n, nf), then 1 / (s - lam) in place
-            np.reciprocal(H, out=H)
-            G = (R.reshape(batch + (p * m, n)) @ H).reshape(batch + (p, m, s.size))
-            G += D[..., None]
-            return G
+            # residues R[i, j, k] = CV[i, k] WB[k, j], and D as the residue of a last
+            # "mode" whose factor is 1: flattened to (p m, n + 1), one matrix product
+            R = np.empty(batch + (p, m, n + 1), dtype=complex)
+            np.multiply(CV[..., :, None, :], np.swapaxes(WB, -1, -2)[..., None, :, :],
+                        out=R[..., :n])
+            R[..., n] = D
+            H = np.empty(batch + (n + 1, s.size), dtype=complex)  # 1 / (s - lam), then 1
+            np.subtract(s, lam[..., :, None], out=H[..., :n, :])
+            np.reciprocal(H[..., :n, :], out=H[..., :n, :])
+            H[..., n, :] = 1.0
+            return (R.reshape(batch + (p * m, n + 1)) @ H).reshape(batch + (p, m, s.size))
     # batched solve, in chunks of frequencies to bound memory
     out = np.empty(batch + (C.shape[-2], B.shape[-1], s.size), dtype=complex)
     eye = np.eye(n)
