@@ -25,7 +25,6 @@ import importlib
 import warnings
 from types import SimpleNamespace
 
-import numpy as np
 import pytest
 from float_checks import assert_preloads_equal, assert_same
 
@@ -63,11 +62,6 @@ COVERED: dict[tuple[str, str], str] = {
 #: radius 70 1/s, too near 1e-4; the next root is at 5.9 1/s), see
 #: ``test_eom_samples_full_car_a_arm_diff.py``.
 ZERO_ROOTS = {"eom_samples.full_car_a_arm_diff": 1e-3}
-
-#: Models whose preloads are checked by hand instead: no weight, no load and no spring
-#: preload, so every item carries nothing (the float path's preloads are checked to be
-#: exactly zero); the exact path's full static solve of its 170 items takes 14 s.
-UNLOADED = {"eom_samples.full_car_a_arm_pushrod"}
 
 #: Exact derivations of more than a second (the large cars, chain and pyramid).
 SLOW = {"eom_samples.full_car_a_arm", "eom_samples.full_car_a_arm_diff",
@@ -135,11 +129,6 @@ def test_preloads_equal(name):
     the convention."""
     system = catalog.build(name, symbolic=())
     num = _quiet(derive_numeric, system, convention=_own_convention(name))
-    if name in UNLOADED:
-        assert not any(isinstance(it, symeom.Load) or getattr(it, "preload", None) is not None
-                       for it in system.items)
-        assert num.preloads and all(not np.any(v) for v in num.preloads.values())
-        return
     exact = SimpleNamespace(preloads=item_preloads(_quiet(statics_of, system)))
     assert_preloads_equal(exact, num)
 
@@ -157,5 +146,5 @@ def test_presets(name, preset):
 def test_the_lists_name_installed_models():
     names = set(catalog.model_names())
     assert {n for n, _ in COVERED} <= names
-    assert set(ZERO_ROOTS) | SLOW | UNLOADED | PRELOADS_COVERED <= names
+    assert set(ZERO_ROOTS) | SLOW | PRELOADS_COVERED <= names
     assert len(PRESET_CASES) >= 11  # half_car_wings A-J, truck_trailer_fin's snaking
