@@ -205,29 +205,54 @@ def _sort_eigenvalues(w: Any) -> np.ndarray:
 
 def _balanced(A: np.ndarray) -> np.ndarray:
     """``D^-1 A D`` with ``D`` a diagonal of powers of two (same eigenvalues, exactly),
-    rows and columns of comparable norms (Parlett-Reinsch)."""
+    rows and columns of comparable norms (Parlett-Reinsch); ``A`` one matrix or a stack
+    ``(..., n, n)``, balanced each on its own.
+
+    For each state ``i`` in turn, with ``c`` and ``r`` the off-diagonal absolute sums of
+    its column and row, the scale is the power of two ``2^e`` that brings
+    ``c 2^e / (r 2^-e)`` into ``[1/2, 2)``; it is applied where it lowers ``c + r`` by 5%.
+    The products with powers of two are exact, so the tests are those of the textbook
+    loop that doubles ``c`` and halves ``r`` one step at a time."""
     B = np.array(A, dtype=float)
-    n = B.shape[0]
+    n = B.shape[-1]
     for _ in range(64):
-        done = True
+        changed = False
         for i in range(n):
-            c = np.abs(B[:, i]).sum() - abs(B[i, i])
-            r = np.abs(B[i, :]).sum() - abs(B[i, i])
-            if c == 0.0 or r == 0.0:
+            diag = np.abs(B[..., i, i])
+            c = np.abs(B[..., :, i]).sum(axis=-1) - diag
+            r = np.abs(B[..., i, :]).sum(axis=-1) - diag
+            ok = (c != 0.0) & (r != 0.0)
+            if not np.any(ok):
                 continue
-            f = 1.0
-            while c < r / 2.0:
-                c, r, f = c * 2.0, r / 2.0, f * 2.0
-            while c >= r * 2.0:
-                c, r, f = c / 2.0, r * 2.0, f / 2.0
-            if f != 1.0 and (c + r) < 0.95 * (np.abs(B[:, i]).sum() + np.abs(B[i, :]).sum()
-                                              - 2 * abs(B[i, i])):
-                done = False
-                B[i, :] /= f
-                B[:, i] *= f
-        if done:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = np.log2(np.where(ok, c, 1.0)) - np.log2(np.where(ok, r, 1.0))
+            e = np.round(-0.5 * ratio).astype(int)
+            for _ in range(2):  # the estimate from the logarithm, made exact
+                low = ok & (np.ldexp(c, e) < np.ldexp(r, -e) / 2.0)
+                high = ok & (np.ldexp(c, e) >= np.ldexp(r, -e) * 2.0)
+                e = e + low - high
+            apply = ok & (e != 0) & (np.ldexp(c, e) + np.ldexp(r, -e) < 0.95 * (c + r))
+            if not np.any(apply):
+                continue
+            changed = True
+            e = np.where(apply, e, 0)
+            B[..., i, :] = np.ldexp(B[..., i, :], -e[..., None])
+            B[..., :, i] = np.ldexp(B[..., :, i], e[..., None])
+        if not changed:
             break
     return B
+
+
+def _plain_roots(B: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
+    """For a stack of balanced matrices ``(k, n, n)``: True where :func:`_deflation`
+    would deflate nothing (no state whose row or column vanishes, no null space at
+    rounding level), decided for the whole stack at once."""
+    big = np.abs(B).max(axis=(-2, -1))
+    dead = np.abs(B) <= (rtol * big)[:, None, None]
+    ignorable = (dead.all(axis=-2) | dead.all(axis=-1)).any(axis=-1)
+    s = np.linalg.svd(B, compute_uv=False)
+    null = (s[:, 0] == 0.0) | (s[:, -1] <= rtol * s[:, 0])
+    return ~(ignorable | null)
 
 
 def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
@@ -293,8 +318,19 @@ def _eigvals_deflated(A: np.ndarray, candidate: float = 1e-4) -> np.ndarray:
     near = (np.abs(w) <= candidate * scale[..., None]).any(axis=-1)
     if A.ndim == 2:
         return _deflated_one(A) if near else w
-    for index in np.argwhere(near):
-        w[tuple(index)] = _deflated_one(A[tuple(index)])
+    if not near.any():
+        return w
+    # the candidates balanced and sorted out together: most have no structural zero (a
+    # slow physical root) and take the eigenvalues of the balanced matrix, as
+    # _deflated_one would; the others are deflated one by one
+    B = _balanced(A[near])
+    plain = _plain_roots(B)
+    wk = w[near]
+    if plain.any():
+        wk[plain] = np.linalg.eigvals(B[plain])
+    for j in np.flatnonzero(~plain):
+        wk[j] = _deflated_one(B[j])
+    w[near] = wk
     return w
 
 
