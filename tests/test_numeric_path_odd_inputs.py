@@ -149,19 +149,20 @@ def test_input_on_spring_held_massless_coordinate_is_quasi_static():
                                    rtol=1e-12, atol=1e-15)
 
 
-def test_input_on_damped_massless_coordinate_derives_exactly_and_the_float_path_refuses():
-    """A force on a first-order (damped) massless node: the exact path writes it
+@pytest.mark.parametrize("path", ["exact", "float"])
+def test_input_on_damped_massless_coordinate(path):
+    """A force on a first-order (damped) massless node: both paths write it
     ``q' = R q + S v + Fq u``, with the roots of
-    ``(10 s^2 + c s + k1)(c s + k1 + k2) - (c s + k1)^2`` (c = 5, k1 = 1000, k2 = 4000);
-    the float path does not carry ``Fq`` yet and refuses it by name."""
+    ``(10 s^2 + c s + k1)(c s + k1 + k2) - (c s + k1)^2`` (c = 5, k1 = 1000, k2 = 4000)
+    and ``Fq`` the node's rate per unit force, ``1 / c``."""
     c, k1, k2 = 5.0, 1000.0, 4000.0
     want = np.roots(np.polysub(np.polymul([10.0, c, k1], [c, k1 + k2]),
                                np.polymul([c, k1], [c, k1])))
-    exact = derive(_massless_node(damped=True))
-    np.testing.assert_allclose(np.sort_complex(exact.compile().eigenvalues()),
+    eqs = (derive if path == "exact" else derive_numeric)(_massless_node(damped=True))
+    np.testing.assert_allclose(np.sort_complex(eqs.compile().eigenvalues()),
                                np.sort_complex(want), rtol=1e-10)
-    with pytest.raises(ModelError, match="an input acts directly on the damped massless"):
-        derive_numeric(_massless_node(damped=True))
+    Fq = np.array(eqs.Fq.evalf() if path == "exact" else eqs.Fq, dtype=float).ravel()
+    np.testing.assert_allclose(np.sort(np.abs(Fq))[-1], 1 / c, rtol=1e-12)
 
 
 @pytest.mark.parametrize("mass", [0.0, 1e-300])
