@@ -413,14 +413,7 @@ class FactoredField:
         num = x.num
         d = self.power_product(x.den)
         # the one rational scale that makes both integer with no common content
-        coeffs = num.coeffs() + d.coeffs()
-        lcm = fmpz(1)
-        for c in coeffs:
-            lcm = lcm.lcm(c.q)
-        g = fmpz(0)
-        for c in coeffs:
-            g = g.gcd(c.p * (lcm // c.q))
-        scale = fmpq(lcm, g)
+        scale = _primitive_scale(num.coeffs() + d.coeffs())
         if d.leading_coefficient() < 0:
             scale = -scale
         return num * scale, d * scale
@@ -463,15 +456,19 @@ def exact_quotient(p: fmpq_mpoly, f: fmpq_mpoly) -> fmpq_mpoly | None:
         return None
 
 
-def _normalised(f: fmpq_mpoly) -> fmpq_mpoly:
-    """``f`` primitive with integer coefficients and a positive leading coefficient."""
+def _primitive_scale(coeffs: list[fmpq]) -> fmpq:
+    """The positive rational that makes the rationals ``coeffs`` integers with no common
+    factor (the lcm of their denominators over the gcd of the numerators it gives)."""
     lcm = fmpz(1)
-    coeffs = f.coeffs()
     for c in coeffs:
         lcm = lcm.lcm(c.q)
     g = fmpz(0)
     for c in coeffs:
         g = g.gcd(c.p * (lcm // c.q))
-    scale = fmpq(lcm, g)
-    f = f * scale
+    return fmpq(lcm, g)
+
+
+def _normalised(f: fmpq_mpoly) -> fmpq_mpoly:
+    """``f`` primitive with integer coefficients and a positive leading coefficient."""
+    f = f * _primitive_scale(f.coeffs())
     return -f if f.leading_coefficient() < 0 else f

@@ -8,16 +8,22 @@ nonholonomic constraints) hands on the same record::
 (``Fq`` is non-zero only where an input acts on a damped massless coordinate.)
 
 ``q_all`` are the coordinates the outputs are read in (``P = I`` unless
-massless coordinates were condensed out statically).
+massless coordinates were condensed out statically).  The matrices are
+``sympy.Matrix`` in the exact path and NumPy arrays in the float path
+(:mod:`symeom.numeric.floatpath.massless`): one record for both.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import sympy as sp
 
 __all__ = ["ReducedEquations"]
+
+#: ``sympy.Matrix`` (exact path) or ``numpy.ndarray`` (float path)
+Matrix = Any
 
 
 @dataclass(frozen=True)
@@ -44,18 +50,18 @@ class ReducedEquations:
 
     coordinates: list[str]
     speeds: list[str]
-    M: sp.Matrix
-    C: sp.Matrix
-    K: sp.Matrix
-    F: sp.Matrix
-    G: sp.Matrix
-    R: sp.Matrix
-    S: sp.Matrix
-    P: sp.Matrix
+    M: Matrix
+    C: Matrix
+    K: Matrix
+    F: Matrix
+    G: Matrix
+    R: Matrix
+    S: Matrix
+    P: Matrix
     #: ``q_all = P q + H u`` when an input acts on a condensed massless coordinate
-    H: sp.Matrix | None = None
+    H: Matrix | None = None
     #: ``q' = R q + S v + Fq u`` when an input acts on a first-order massless coordinate
-    Fq: sp.Matrix | None = None
+    Fq: Matrix | None = None
 
     @classmethod
     def holonomic(cls, coordinates: list[str], M: sp.Matrix, C: sp.Matrix, K: sp.Matrix,
@@ -68,4 +74,4 @@ class ReducedEquations:
     @property
     def condensed(self) -> bool:
         """True when coordinates were condensed out (``P`` is not square)."""
-        return self.P.cols != self.P.rows
+        return self.P.shape[0] != self.P.shape[1]

@@ -1,7 +1,8 @@
 """Massless coordinates in floats: first-order, condensed, or split between the two.
 
 The float form of :mod:`symeom.symbolic.massless` (its docstring gives the equations):
-the same three cases in the same order, the same coordinates kept, the same errors.
+the same three cases in the same order, the same coordinates kept, the same errors,
+the same record (:class:`~symeom.symbolic.reduced.ReducedEquations`, of arrays).
 Only the decisions differ: a coordinate is massless when its row and column of ``M``
 are zero to rounding relative to the terms they were summed from, and ranks and null
 spaces follow :mod:`.rank`.
@@ -10,57 +11,22 @@ spaces follow :mod:`.rank`.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import replace
 from itertools import combinations
 
 import numpy as np
 
 from ...errors import ModelError, UnderconstrainedError
 from ...symbolic.massless import refuse_all_massless
+from ...symbolic.reduced import ReducedEquations
 from .rank import is_negligible, rank
 
-__all__ = ["MasslessReduced", "eliminate_massless"]
-
-
-@dataclass
-class MasslessReduced:
-    """The equations with their massless coordinates reduced.
-
-    ``q' = R q + S v + Fq u``, ``M v' + C v + K q = F u + G u'`` in the kept coordinates
-    ``q``, and all coordinates ``q_all = P q + H u``.
-
-    Attributes
-    ----------
-    coordinates, speeds : list of str
-    M, C, K, F, G, R, S, P : ndarray
-    H : ndarray or None
-        Static deflection of condensed coordinates by the inputs (None: none).
-    Fq : ndarray or None
-        Inputs acting on first-order massless coordinates (None: none).
-    """
-
-    coordinates: list[str]
-    speeds: list[str]
-    M: np.ndarray
-    C: np.ndarray
-    K: np.ndarray
-    F: np.ndarray
-    G: np.ndarray
-    R: np.ndarray
-    S: np.ndarray
-    P: np.ndarray
-    H: np.ndarray | None = None
-    Fq: np.ndarray | None = None
-
-    @property
-    def condensed(self) -> bool:
-        """Whether coordinates were condensed (``P`` is not square)."""
-        return self.P.shape[0] != self.P.shape[1]
+__all__ = ["eliminate_massless"]
 
 
 def eliminate_massless(M: np.ndarray, M_terms: np.ndarray, C: np.ndarray, K: np.ndarray,
                        F: np.ndarray, G: np.ndarray, names: list[str], nonholonomic: bool,
-                       body_of: Callable[[str], str | None]) -> MasslessReduced | None:
+                       body_of: Callable[[str], str | None]) -> ReducedEquations | None:
     """Reduce the massless coordinates of holonomic equations; None if there are none.
 
     ``M_terms`` holds, entry by entry, the sums of absolute values ``M`` was summed
@@ -111,13 +77,12 @@ def eliminate_massless(M: np.ndarray, M_terms: np.ndarray, C: np.ndarray, K: np.
     if inner is None or inner.condensed:
         raise ModelError(None, f"the massless coordinate(s) {label}: no first-order part "
                                "after the quasi-static one (not supported)")
-    inner.P, inner.H = P, H
-    return inner
+    return replace(inner, P=P, H=H)
 
 
 def _first_order(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: np.ndarray,
                  names: list[str], Z: list[int], X: list[int], forced: bool
-                 ) -> MasslessReduced:
+                 ) -> ReducedEquations:
     """Damped massless coordinates: ``z' = -Czz^-1 (Czx x' + Kz q) + Czz^-1 Fz u``."""
     n, nx = M.shape[0], len(X)
     sol = np.linalg.solve(C[np.ix_(Z, Z)], np.hstack([-C[np.ix_(Z, X)], -K[Z], F[Z]]))
@@ -132,14 +97,14 @@ def _first_order(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: 
         Fq = np.zeros((n, F.shape[1]))
         Fq[Z] = Bz
         Fx = Fx - Cxz @ Bz
-    return MasslessReduced(list(names), [f"{names[i]}_dot" for i in X], M[np.ix_(X, X)],
+    return ReducedEquations(list(names), [f"{names[i]}_dot" for i in X], M[np.ix_(X, X)],
                            C[np.ix_(X, X)] + Cxz @ Sz, K[X] + Cxz @ Rz, Fx, G[X], R, S,
                            np.eye(n), None, Fq)
 
 
 def _condensed(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: np.ndarray,
                names: list[str], Z: list[int], X: list[int], forced: bool,
-               body_of: Callable[[str], str | None]) -> MasslessReduced:
+               body_of: Callable[[str], str | None]) -> ReducedEquations:
     """Undamped massless coordinates: ``z = -Kzz^-1 Kzx x + Kzz^-1 Fz u``."""
     n, nx = M.shape[0], len(X)
     Kzz = K[np.ix_(Z, Z)]
@@ -159,7 +124,7 @@ def _condensed(M: np.ndarray, C: np.ndarray, K: np.ndarray, F: np.ndarray, G: np
         H = np.zeros((n, F.shape[1]))
         H[Z] = sol[:, nx:]
         Fx = F[X] - K[np.ix_(X, Z)] @ H[Z]
-    return MasslessReduced([names[i] for i in X], [f"{names[i]}_dot" for i in X],
+    return ReducedEquations([names[i] for i in X], [f"{names[i]}_dot" for i in X],
                            P.T @ M @ P, P.T @ C @ P, P.T @ K @ P, Fx, P.T @ G,
                            np.zeros((nx, nx)), np.eye(nx), P, H)
 
