@@ -26,6 +26,7 @@ are in :func:`apparent_mass`.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -37,7 +38,8 @@ from ..errors import FieldError, ModelError
 from .api import Condition, LagStates, Rows
 from .fields import POSITIVE, Requirement
 
-__all__ = ["IndicialFunction", "LagStates", "apparent_mass", "theodorsen", "wagner"]
+__all__ = ["IndicialFunction", "LagStates", "apparent_mass", "damping_inertance", "qs_over_u",
+           "theodorsen", "wagner"]
 
 CHANNELS = ("u", "v", "w", "p", "q", "r")
 #: The range of the amplitudes' sum (an exponent is POSITIVE).
@@ -201,7 +203,9 @@ def lag_record(wing: Any, rows: Rows, U: sp.Expr, qs_over_u: sp.Expr, bracket: s
                      units)
 
 
-def apparent_mass(rho: Any, span: Any, chord: Any, U: sp.Expr) -> tuple[sp.Matrix, sp.Matrix]:
+def apparent_mass(rho: Any, span: Any, chord: Any, U: Any,
+                  matrix: Callable[[list], Any] = sp.Matrix, pi: Any = sp.pi
+                  ) -> tuple[Any, Any]:
     """Thin-airfoil apparent-mass terms of a wing with reference point at its quarter chord.
 
     Theodorsen's non-circulatory lift and moment with the pitch axis at the quarter
@@ -215,18 +219,72 @@ def apparent_mass(rho: Any, span: Any, chord: Any, U: sp.Expr) -> tuple[sp.Matri
     ``F_z = -m_a (w_z' + c/4 q')`` and ``M_y = -m_a (c/4 w_z' + 3 c^2/32 q' + c U/4 q)``:
     an inertance on the rows and a pitch damping.
 
+    Parameters
+    ----------
+    rho : number or expr
+        Air density [kg/m^3].
+    span, chord : number or expr
+        [m].
+    U : number or expr
+        Airspeed [m/s].
+    matrix : callable, default sympy.Matrix
+        Builds a matrix from a list of rows (a NumPy one for floats).
+    pi : number or expr, default sympy.pi
+        ``numpy.pi`` for floats.
+
     Returns
     -------
-    inertance, damping : Matrix 6x6
-        Force ``-(inertance w' + damping w)`` at the wing point.
+    inertance, damping : Matrix or ndarray 6x6
+        Force ``-(inertance w' + damping w)`` at the wing point [kg, kg m, kg m^2; N m s].
     """
-    ma = rho * sp.pi * chord**2 * span / 4
-    Mi, D = sp.zeros(6, 6), sp.zeros(6, 6)
-    Mi[2, 2] = ma
-    Mi[2, 4] = Mi[4, 2] = ma * chord / 4
-    Mi[4, 4] = 3 * ma * chord**2 / 32
-    D[4, 4] = ma * chord * U / 4
+    ma = rho * pi * chord**2 * span / 4
+    z = [0] * 6
+    Mi = matrix([z, z, [0, 0, ma, 0, ma * chord / 4, 0], z,
+                 [0, 0, ma * chord / 4, 0, 3 * ma * chord**2 / 32, 0], z])
+    D = matrix([z, z, z, z, [0, 0, 0, 0, ma * chord * U / 4, 0], z])
     return Mi, D
+
+
+def qs_over_u(rho: Any, U: Any, span: Any, chord: Any) -> Any:
+    """``q S / U = rho U S / 2`` [kg/s] with ``S = span chord``, SymPy or float."""
+    return rho * U * (span * chord) / 2
+
+
+def damping_inertance(rho: Any, U: Any, span: Any, chord: Any, bracket: Any,
+                      with_apparent_mass: bool, matrix: Callable[[list], Any], pi: Any,
+                      lagged: Sequence[int] = (), instantaneous: Any = 1
+                      ) -> tuple[Any, Any]:
+    """A wing's damping and inertance (force ``-(D w + Mi w')``), written once for SymPy
+    and NumPy: the quasi-steady ``-(q S / U) A`` of the bracket ``A``, its ``lagged``
+    columns kept at their ``instantaneous`` part ``1 - sum A_i``, plus the apparent mass.
+
+    Parameters
+    ----------
+    rho, U, span, chord : number or expr
+        Air density [kg/m^3], airspeed [m/s], span and chord [m].
+    bracket : Matrix or ndarray (6, 6)
+        :func:`symeom.items.wing.bracket`.
+    with_apparent_mass : bool
+    matrix : callable
+        Builds a matrix from a list of rows (``sympy.Matrix``, or a NumPy one).
+    pi : number or expr
+        ``sympy.pi`` or ``numpy.pi``.
+    lagged : sequence of int
+        Channels whose force partly comes through lag states.
+    instantaneous : number or expr
+        ``1 - sum A_i`` of the indicial function.
+
+    Returns
+    -------
+    damping, inertance : Matrix or ndarray (6, 6)
+    """
+    D = -qs_over_u(rho, U, span, chord) * bracket
+    for c in lagged:
+        D[:, c] = instantaneous * D[:, c]
+    if not with_apparent_mass:
+        return D, matrix([[0] * 6] * 6)
+    Mi, Dnc = apparent_mass(rho, span, chord, U, matrix, pi)
+    return D + Dnc, Mi
 
 
 def unsteady_parts(wing: Any, rows: Rows, U: sp.Expr, indicial: IndicialFunction | None,
@@ -236,16 +294,12 @@ def unsteady_parts(wing: Any, rows: Rows, U: sp.Expr, indicial: IndicialFunction
     The lagged columns of the quasi-steady damping keep their instantaneous part
     ``1 - sum A_i``; the rest of their force comes through the lag states.
     """
-    qs_over_u = wing.rho * U * wing.area / 2
     bracket = wing.bracket()
-    D = -qs_over_u * bracket
-    lag = None
+    lag, lagged, inst = None, [], sp.Integer(1)
     if indicial is not None:
-        lag = lag_record(wing, rows, U, qs_over_u, bracket, indicial)
-        for c in lagged_channels(bracket):
-            D[:, c] = indicial.instantaneous * D[:, c]
-    Mi = sp.zeros(6, 6)
-    if with_apparent_mass:
-        Mi, Dnc = apparent_mass(wing.rho, wing.span, wing.chord, U)
-        D = D + Dnc
+        lag = lag_record(wing, rows, U, qs_over_u(wing.rho, U, wing.span, wing.chord),
+                         bracket, indicial)
+        lagged, inst = lagged_channels(bracket), indicial.instantaneous
+    D, Mi = damping_inertance(wing.rho, U, wing.span, wing.chord, bracket,
+                              with_apparent_mass, sp.Matrix, sp.pi, lagged, inst)
     return D, Mi, lag

@@ -21,6 +21,7 @@ plunge velocity damps (eq. 3.12).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -43,7 +44,7 @@ from .api import (
     point_rows,
 )
 from .fields import NONNEGATIVE, POSITIVE, argument, body_ref, option, optional, text
-from .unsteady import IndicialFunction, unsteady_parts
+from .unsteady import IndicialFunction, damping_inertance, unsteady_parts
 
 DERIVATIVE_NAMES = (
     "CXu", "CXw", "CXq", "CYv", "CYp", "CYr", "CZu", "CZw", "CZq",
@@ -200,31 +201,19 @@ class Wing(Item):
 
     def bracket(self) -> sp.Matrix:
         """The 6x6 bracket of thesis eq. 3.39 (dimensionless coefficients times lengths)."""
-        d = {k: self.derivatives.get(k, 0) for k in DERIVATIVE_NAMES}
-        b, c = self.span, self.chord
-        A = sp.zeros(6, 6)
-        A[0, 0], A[0, 2], A[0, 4] = d["CXu"], d["CXw"], c / 2 * d["CXq"]
-        A[1, 1], A[1, 3], A[1, 5] = d["CYv"], b / 2 * d["CYp"], b / 2 * d["CYr"]
-        A[2, 0], A[2, 2], A[2, 4] = d["CZu"], d["CZw"], c / 2 * d["CZq"]
-        A[3, 1], A[3, 3], A[3, 5] = b * d["Clv"], b**2 / 2 * d["Clp"], b**2 / 2 * d["Clr"]
-        A[4, 0], A[4, 2], A[4, 4] = c * d["Cmu"], c * d["Cmw"], c**2 / 2 * d["Cmq"]
-        A[5, 1], A[5, 3], A[5, 5] = b * d["Cnv"], b**2 / 2 * d["Cnp"], b**2 / 2 * d["Cnr"]
-        return A
+        return wing_bracket(self.derivatives, self.span, self.chord, sp.Matrix)
 
     def damping_matrix(self, body: BodyState) -> sp.Matrix:
         """EoM-style damping matrix ``-(q S / U) A`` [N s/m, ...] (force = -D w)."""
-        U = self.speed(body)
-        return -(self.rho * U * self.area / 2) * self.bracket()
+        return damping_inertance(self.rho, self.speed(body), self.span, self.chord,
+                                 self.bracket(), False, sp.Matrix, sp.pi)[0]
 
     def static_force(self, body: BodyState) -> sp.Matrix | None:
         """Static force and moment at the wing point, body axes [N, N m], or None."""
         if not self.static:
             return None
-        U = self.speed(body)
-        qS = self.rho * U**2 / 2 * self.area
-        s = {k: self.static.get(k, 0) for k in STATIC_NAMES}
-        b, c = self.span, self.chord
-        return qS * sp.Matrix([s["CX"], s["CY"], s["CZ"], b * s["Cl"], c * s["Cm"], b * s["Cn"]])
+        return wing_static_force(self.static, self.rho, self.speed(body), self.span, self.chord,
+                            sp.Matrix)
 
     def contributions(self, ctx: Context) -> list[Contribution]:
         """Six damping rows to still air (forces and moments at the wing point) and,
@@ -345,6 +334,65 @@ class WingSignal:
 
     name: str
     wing: Wing
+
+
+def wing_bracket(derivatives: Mapping[str, Any], span: Any, chord: Any,
+            matrix: Callable[[list], Any]) -> Any:
+    """The 6x6 bracket ``A`` of thesis eq. 3.39, written once for SymPy and NumPy.
+
+    Parameters
+    ----------
+    derivatives : mapping
+        Stability derivatives by name (``DERIVATIVE_NAMES``; missing ones are zero)
+        [1/rad].
+    span, chord : number or expr
+        ``b`` and ``c`` [m].
+    matrix : callable
+        Builds a matrix from a list of rows (``sympy.Matrix``, or a NumPy one).
+
+    Returns
+    -------
+    Matrix or ndarray (6, 6)
+        Dimensionless coefficients times lengths [1, m, m^2].
+    """
+    def d(k: str) -> Any:
+        return derivatives.get(k, 0)
+
+    b, c = span, chord
+    return matrix([
+        [d("CXu"), 0, d("CXw"), 0, c / 2 * d("CXq"), 0],
+        [0, d("CYv"), 0, b / 2 * d("CYp"), 0, b / 2 * d("CYr")],
+        [d("CZu"), 0, d("CZw"), 0, c / 2 * d("CZq"), 0],
+        [0, b * d("Clv"), 0, b**2 / 2 * d("Clp"), 0, b**2 / 2 * d("Clr")],
+        [c * d("Cmu"), 0, c * d("Cmw"), 0, c**2 / 2 * d("Cmq"), 0],
+        [0, b * d("Cnv"), 0, b**2 / 2 * d("Cnp"), 0, b**2 / 2 * d("Cnr")]])
+
+
+def wing_static_force(static: Mapping[str, Any], rho: Any, U: Any, span: Any, chord: Any,
+                 matrix: Callable[[list], Any]) -> Any:
+    """The static force ``q S [CX, CY, CZ, b Cl, c Cm, b Cn]`` at the wing point, body axes
+    [N, N m], written once for SymPy and NumPy.
+
+    Parameters
+    ----------
+    static : mapping
+        Static coefficients by name (``STATIC_NAMES``; missing ones are zero).
+    rho, U, span, chord : number or expr
+        Air density [kg/m^3], airspeed [m/s], span and chord [m].
+    matrix : callable
+        Builds a matrix from a list of rows (``sympy.Matrix``, or a NumPy one).
+
+    Returns
+    -------
+    Matrix or ndarray (6, 1)
+    """
+    def s(k: str) -> Any:
+        return static.get(k, 0)
+
+    qS = rho * U**2 / 2 * (span * chord)
+    b, c = span, chord
+    return qS * matrix([[s("CX")], [s("CY")], [s("CZ")], [b * s("Cl")], [c * s("Cm")],
+                        [b * s("Cn")]])
 
 
 def thesis_a2_derivatives(span: Any, chord: Any, alpha0: Any = -5 * sp.pi / 180,
