@@ -87,7 +87,8 @@ class FloatAssembly:
     mass, damping, stiffness : ndarray (n, n)
         The bodies' ``mass``, ``mass V + momentum`` and ``momentum V`` (body frame).
     load : ndarray (n,)
-        Static loads at the centres of mass.
+        Static loads at the centres of mass [N, N m]; an entry below 64 ulps of the
+        loads' magnitudes summed into it is a rounding of zero and set to zero.
     load_stiffness : ndarray (n, n)
     constraints, nonholonomic, elastic, inputs, outputs : list of FloatItem
     convention : str
@@ -194,6 +195,7 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
     fa.velocities = [_vec3(b.velocity) for b in bodies]
     kin: list = [None] * nb
     placed: list = []  # (kind, placed, blocks by index, relative)
+    load_size = np.zeros(n)  # the sum of the loads' magnitudes, entry by entry
 
     def inertia(k: int, ms: Any, mo: Any, v: Any) -> None:
         sl = slice(6 * k, 6 * k + 6)
@@ -212,7 +214,9 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
                     continue
                 if rec.kind == "load":  # force in ``mass``, blocks in ``stiffness``
                     k = asm.body_index(item.body)
-                    fa.load[6 * k : 6 * k + 6] += rec.mass
+                    force = np.asarray(rec.mass)
+                    fa.load[6 * k : 6 * k + 6] += force
+                    load_size[6 * k : 6 * k + 6] += np.abs(force)
                     for i, j, blk in asm.square_blocks(rec.stiffness):
                         fa.load_stiffness[6 * i : 6 * i + 6, 6 * j : 6 * j + 6] += blk
                     continue
@@ -221,8 +225,10 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
                     kb = asm.index(b)
                     if kb is not None:
                         blocks[kb] = blocks[kb] + blk if kb in blocks else blk
-                placed.append((_KINDS[rec.kind], _TwinPlaced(rec, item.name), blocks,
-                               rec.nrows, rec.relative))
+                # named as its owner: the item, or a wing's stall signal
+                owner = getattr(rec.item, "name", item.name)
+                placed.append((_KINDS[rec.kind], _TwinPlaced(rec, owner), blocks, rec.nrows,
+                               rec.relative))
             continue
         contribute = getattr(item, "contributions", None)
         if contribute is None:
@@ -235,7 +241,9 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
                                                    (rec.mass, rec.momentum, rec.kinematics)))
             elif isinstance(rec, StaticLoad):
                 k = asm.body_index(rec.body)
-                fa.load[6 * k : 6 * k + 6] += as_float(rec.force)[:, 0]
+                f0 = as_float(rec.force)[:, 0]
+                fa.load[6 * k : 6 * k + 6] += f0
+                load_size[6 * k : 6 * k + 6] += np.abs(f0)
                 for i, j, blk in asm.square_blocks(rec.stiffness):
                     fa.load_stiffness[6 * i : 6 * i + 6, 6 * j : 6 * j + 6] += as_float(blk)
             elif isinstance(rec, Constraint | Elastic | Input | Output):
@@ -246,6 +254,9 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
                 placed.append((kind, pl, pl.blocks, pl.nrows, rec.rows.relative))
             else:
                 raise ModelError(item.name, f"unknown contribution {type(rec).__name__}")
+    # loads that cancel (a wing's trim lift and the weight, each rounded on its own) leave
+    # a rounding of their size: zero, as in exact arithmetic
+    fa.load[np.abs(fa.load) <= 64 * np.finfo(float).eps * load_size] = 0.0
     carried = carried_velocities(bodies, [
         (set(blocks), _holds_ground(pl.record)) for kind, pl, blocks, _, _ in placed
         if kind == "constraints"])

@@ -3,7 +3,7 @@
 Building an item's contributions as SymPy matrices costs most of a numeric
 derivation (a few hundred small matrix operations for a car).  For the common
 items -- bodies, rigid, flexible and nonholonomic points, springs, links, beams,
-actuators and sensors -- the float path computes the same rows, blocks and
+actuators, sensors and wings (:mod:`.wing`) -- the float path computes the same rows, blocks and
 Hessians from the item's fields in NumPy, by the formulas of
 :mod:`symeom.items.api` and :mod:`symeom.items._geometry` (point rows,
 EoM's direction bases, line and point Hessians).
@@ -390,9 +390,16 @@ def _beam(item: Any, geo: _Geometry) -> list[FloatRecord]:
     return [FloatRecord("elastic", item, blocks, None, None, S, np.zeros((8, 8)), Mi)]
 
 
+def _wing(item: Any, geo: _Geometry) -> list[FloatRecord]:
+    """:mod:`.wing`'s twin (imported here: it builds on this module's rows and records)."""
+    from .wing import wing_records
+
+    return wing_records(item, geo)
+
+
 _TWINS = {"Beam": _beam, "Body": _body, "Load": _load, "RigidPoint": _point_item,
           "FlexPoint": _point_item, "NhPoint": _point_item, "Spring": _line_item,
-          "Link": _line_item, "Actuator": _line_item, "Sensor": _line_item}
+          "Link": _line_item, "Actuator": _line_item, "Sensor": _line_item, "Wing": _wing}
 
 
 def twin_records(item: Any, geo: _Geometry) -> list[FloatRecord]:
