@@ -88,7 +88,9 @@ def wing(symbolic=(), **values) -> System:
         # let the wing say why: it refuses a zero airspeed before anything divides by it
         Wing("wing 1", "block", (0, 0, 0.5), span=p["span"], chord=p["chord"], airspeed=v,
              rho=p["rho"]).speed(block)
-    trim_lift = 2 * p["m"] * p["g"] / (p["rho"] * v**2 * area)  # CZ = m g / (q S)
+    # CZ = m g / (q S); written so that SymPy Floats multiply as numbers (2 * Float and
+    # Float**2 go through Mul and Pow, ten times slower), the same expression for symbols
+    trim_lift = p["m"] * p["g"] * 2 / (p["rho"] * v * v * area)
     s.add(Wing("wing 1", "block", (0, 0, 0.5), span=p["span"], chord=p["chord"],
                derivatives={"Cmu": p["Cmu"], "Cmq": p["Cmq"]}, rho=p["rho"], airspeed=v,
                static={"CZ": trim_lift}))

@@ -56,6 +56,10 @@ STATIC_NAMES = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
 def _positive_length(value: Any, item: str, field: str) -> sp.Expr:
     """A span or chord [m]: positive (by value, or by its symbols' assumptions)."""
     v = scalar(value, item, field)
+    if v.is_Rational:  # a plain number: no assumptions to ask (they cost ~0.2 ms)
+        if v.p <= 0:
+            raise ModelError(item, f"{field} must be positive, got {v}")
+        return v
     if (v.is_number and not v > 0) or v.is_nonpositive:
         raise ModelError(item, f"{field} must be positive, got {v}")
     return v
