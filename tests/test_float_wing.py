@@ -12,6 +12,7 @@ from __future__ import annotations
 import warnings
 
 import pytest
+import sympy as sp
 from float_checks import assert_float_equals_exact
 
 from symeom import (
@@ -129,3 +130,25 @@ def test_errors_are_the_items(change, match):
     for path in (derive, derive_numeric):
         with pytest.raises(ModelError, match=match):
             path(_sprung_wing(**change))
+
+
+def test_flat_plate_numbers_in_numbers_out():
+    """Floats in: the flat plate's coefficients in floats, equal to the exact ones (with
+    the floats' rationals and an exact pi) to rounding; exact inputs keep pi exact and
+    symbols stay symbols."""
+    span, chord, alpha0 = 1.2, 0.3, -0.08
+    floats = Wing.flat_plate("w", "b", (0, 0, 0), sp.Float(span), chord, alpha0)
+    exact = Wing.flat_plate("w", "b", (0, 0, 0), sp.Rational(6, 5), sp.Rational(3, 10),
+                            sp.Rational(-2, 25))
+    assert not any(v.has(sp.pi) for v in floats.derivatives.values())
+    assert all(v.has(sp.pi) for v in exact.derivatives.values())
+    for k, v in exact.derivatives.items():
+        assert float(floats.derivatives[k]) == pytest.approx(float(v), rel=1e-14)
+    for k, v in exact.static.items():
+        assert float(floats.static[k]) == pytest.approx(float(v), rel=1e-14)
+    s = sp.Symbol("s", positive=True)
+    symbolic = Wing.flat_plate("w", "b", (0, 0, 0), s, 0.3, alpha0)
+    assert symbolic.derivatives["CZw"].free_symbols == {s}
+    assert symbolic.derivatives["CZw"].has(sp.pi)
+    with pytest.raises(ModelError, match="chord must be positive"):
+        Wing.flat_plate("w", "b", (0, 0, 0), span, 0.0, alpha0)

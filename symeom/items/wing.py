@@ -21,10 +21,12 @@ plunge velocity damps (eq. 3.12).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 import sympy as sp
 
 from ..errors import FieldError, ModelError
@@ -273,20 +275,17 @@ class Wing(Item):
         alpha0 : number or expr
             Reference angle of attack [rad] (negative: downforce).
         cl_alpha : number or expr, default 2 pi
-            2-D lift slope [1/rad].
+            2-D lift slope [1/rad].  With floats among ``span, chord, alpha0,
+            cl_alpha`` and no symbols the coefficients are computed in floats
+            (:func:`plate_lift`); exact inputs keep ``pi`` exact.
         static_load : bool, default True
             Put the static lift and drag ``q S (CL0, CD0)`` into the preload.
         **options
             ``unsteady``, ``apparent_mass``, ``lift_curve`` as for :class:`Wing`.
         """
+        CLa, CL0, CD0, CDa = plate_lift(span, chord, alpha0, cl_alpha, name)
         span, chord = scalar(span, name, "span"), scalar(chord, name, "chord")
-        alpha0, cla = scalar(alpha0, name, "alpha0"), scalar(cl_alpha, name, "cl_alpha")
         static_load = flag(static_load, name, "static_load")
-        AR = span / chord
-        CLa = cla / (1 + cla / (sp.pi * AR))
-        CL0 = CLa * alpha0
-        CD0 = CL0**2 / (sp.pi * AR)
-        CDa = 2 * CL0 * CLa / (sp.pi * AR)
         if orientation == "horizontal":
             der = {"CXu": -2 * CD0, "CXw": CDa - CL0, "CZu": 2 * CL0, "CZw": -(CLa + CD0)}
             static = {"CX": -CD0, "CZ": CL0}
@@ -399,6 +398,61 @@ def wing_static_force(static: Mapping[str, Any], rho: Any, U: Any, span: Any, ch
                         [b * s("Cn")]])
 
 
+def _lift(span: Any, chord: Any, alpha0: Any, cla: Any, pi: Any) -> tuple[Any, Any, Any, Any]:
+    AR = span / chord
+    CLa = cla / (1 + cla / (pi * AR))
+    CL0 = CLa * alpha0
+    return CLa, CL0, CL0**2 / (pi * AR), 2 * CL0 * CLa / (pi * AR)
+
+
+def _is_float(value: Any) -> bool:
+    return isinstance(value, float | np.floating) or bool(getattr(value, "is_Float", False))
+
+
+def plate_lift(span: Any, chord: Any, alpha0: Any, cl_alpha: Any, item: str
+               ) -> tuple[Any, Any, Any, Any]:
+    """A flat plate's lift and drag coefficients, thesis eqs. 3.43-3.46 (``AR = span /
+    chord``)::
+
+        CL_alpha = cl_alpha / (1 + cl_alpha / (pi AR))
+        CL0 = CL_alpha alpha0,  CD0 = CL0^2 / (pi AR),  CD_alpha = 2 CL0 CL_alpha / (pi AR)
+
+    Numbers in, numbers out: with a float among the inputs (Python, NumPy or SymPy) and
+    no symbols they are Python floats (``pi`` a float too: SymPy's exact algebra with
+    ``pi`` costs ~2 ms after a cache clear); otherwise exact SymPy expressions.
+
+    Parameters
+    ----------
+    span, chord : number or expr
+        [m].
+    alpha0 : number or expr
+        Reference angle of attack [rad].
+    cl_alpha : number or expr
+        2-D lift slope [1/rad].
+    item : str
+        The wing's name, for errors.
+
+    Returns
+    -------
+    CL_alpha, CL0, CD0, CD_alpha : float or expr
+        [1/rad], [1], [1], [1/rad].
+
+    Raises
+    ------
+    FieldError
+        For an input that is not a real number or expression.
+    """
+    raw = (span, chord, alpha0, cl_alpha)
+    exact = [scalar(v, item, f) for v, f in zip(raw, ("span", "chord", "alpha0", "cl_alpha"),
+                                                 strict=True)]
+    if any(_is_float(v) for v in raw) and not any(e.free_symbols for e in exact):
+        try:
+            return _lift(float(span), float(chord), float(alpha0), float(cl_alpha), math.pi)
+        except ZeroDivisionError:
+            pass  # a zero chord (or lift slope): exactly, and the Wing says what is wrong
+    return _lift(exact[0], exact[1], exact[2], exact[3], sp.pi)
+
+
 def thesis_a2_derivatives(span: Any, chord: Any, alpha0: Any = -5 * sp.pi / 180,
                           cl_alpha: Any = 2 * sp.pi) -> dict:
     """The wing derivatives exactly as the thesis input file (Appendix A.2) writes them.
@@ -409,11 +463,5 @@ def thesis_a2_derivatives(span: Any, chord: Any, alpha0: Any = -5 * sp.pi / 180,
     consistent z-up axes ``CXw = CD_alpha - CL0``.  Use this set to reproduce
     the thesis numbers (Tables B.3-B.4).
     """
-    span, chord = scalar(span, "wing", "span"), scalar(chord, "wing", "chord")
-    alpha0, cla = scalar(alpha0, "wing", "alpha0"), scalar(cl_alpha, "wing", "cl_alpha")
-    AR = span / chord
-    CLa = cla / (1 + cla / (sp.pi * AR))
-    CL0 = CLa * alpha0
-    CDa = (2 * CL0 * CLa) / (sp.pi * AR)
-    CD0 = CL0**2 / (sp.pi * AR)
+    CLa, CL0, CD0, CDa = plate_lift(span, chord, alpha0, cl_alpha, "wing")
     return {"CXu": -2 * CD0, "CXw": -CDa + CL0, "CZu": 2 * CL0, "CZw": -CLa - CD0}
