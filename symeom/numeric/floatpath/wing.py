@@ -3,7 +3,7 @@
 :meth:`Wing.contributions <symeom.items.wing.Wing.contributions>` builds its six
 point rows, the bracket of thesis eq. 3.39 and the damping ``-(q S / U) A`` as
 SymPy matrices, which costs more than the rest of a small model's derivation.
-Here the same rows come from :func:`.contributions._point_rows` and the same
+Here the same rows come from :func:`.rows._point_rows` and the same
 matrices from the formulas the item itself uses, written once for SymPy and
 NumPy: :func:`~symeom.items.wing.wing_bracket`,
 :func:`~symeom.items.unsteady.damping_inertance` (quasi-steady damping and the
@@ -11,7 +11,7 @@ apparent mass) and :func:`~symeom.items.wing.wing_static_force` (the follower
 load of the static coefficients).  The stall input and the angle-of-attack
 output of a wing with a ``lift_curve`` are twinned as well.
 
-Left to the item (:class:`~.contributions.Fallback`): a wing with lift lag
+Left to the item (:class:`~.rows.Fallback`): a wing with lift lag
 (``unsteady``: its :class:`~symeom.items.api.LagStates`), an unknown body, a wing
 on ground, and anything that raises (zero airspeed: the item's own error).
 """
@@ -25,7 +25,7 @@ import numpy as np
 from ...items import GROUND
 from ...items.unsteady import damping_inertance
 from ...items.wing import WingSignal, wing_bracket, wing_static_force
-from .contributions import Fallback, FloatRecord, _Geometry, _point_rows, _vec
+from .rows import Fallback, FloatRecord, _Geometry, _point_rows, _vec
 
 __all__ = ["wing_records"]
 
