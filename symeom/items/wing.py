@@ -21,9 +21,12 @@ plunge velocity damps (eq. 3.12).
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 import sympy as sp
 
 from ..errors import FieldError, ModelError
@@ -43,7 +46,7 @@ from .api import (
     point_rows,
 )
 from .fields import NONNEGATIVE, POSITIVE, argument, body_ref, option, optional, text
-from .unsteady import IndicialFunction, unsteady_parts
+from .unsteady import IndicialFunction, damping_inertance, unsteady_parts
 
 DERIVATIVE_NAMES = (
     "CXu", "CXw", "CXq", "CYv", "CYp", "CYr", "CZu", "CZw", "CZq",
@@ -55,6 +58,10 @@ STATIC_NAMES = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
 def _positive_length(value: Any, item: str, field: str) -> sp.Expr:
     """A span or chord [m]: positive (by value, or by its symbols' assumptions)."""
     v = scalar(value, item, field)
+    if v.is_Rational:  # a plain number: no assumptions to ask (they cost ~0.2 ms)
+        if v.p <= 0:
+            raise ModelError(item, f"{field} must be positive, got {v}")
+        return v
     if (v.is_number and not v > 0) or v.is_nonpositive:
         raise ModelError(item, f"{field} must be positive, got {v}")
     return v
@@ -200,31 +207,19 @@ class Wing(Item):
 
     def bracket(self) -> sp.Matrix:
         """The 6x6 bracket of thesis eq. 3.39 (dimensionless coefficients times lengths)."""
-        d = {k: self.derivatives.get(k, 0) for k in DERIVATIVE_NAMES}
-        b, c = self.span, self.chord
-        A = sp.zeros(6, 6)
-        A[0, 0], A[0, 2], A[0, 4] = d["CXu"], d["CXw"], c / 2 * d["CXq"]
-        A[1, 1], A[1, 3], A[1, 5] = d["CYv"], b / 2 * d["CYp"], b / 2 * d["CYr"]
-        A[2, 0], A[2, 2], A[2, 4] = d["CZu"], d["CZw"], c / 2 * d["CZq"]
-        A[3, 1], A[3, 3], A[3, 5] = b * d["Clv"], b**2 / 2 * d["Clp"], b**2 / 2 * d["Clr"]
-        A[4, 0], A[4, 2], A[4, 4] = c * d["Cmu"], c * d["Cmw"], c**2 / 2 * d["Cmq"]
-        A[5, 1], A[5, 3], A[5, 5] = b * d["Cnv"], b**2 / 2 * d["Cnp"], b**2 / 2 * d["Cnr"]
-        return A
+        return wing_bracket(self.derivatives, self.span, self.chord, sp.Matrix)
 
     def damping_matrix(self, body: BodyState) -> sp.Matrix:
         """EoM-style damping matrix ``-(q S / U) A`` [N s/m, ...] (force = -D w)."""
-        U = self.speed(body)
-        return -(self.rho * U * self.area / 2) * self.bracket()
+        return damping_inertance(self.rho, self.speed(body), self.span, self.chord,
+                                 self.bracket(), False, sp.Matrix, sp.pi)[0]
 
     def static_force(self, body: BodyState) -> sp.Matrix | None:
         """Static force and moment at the wing point, body axes [N, N m], or None."""
         if not self.static:
             return None
-        U = self.speed(body)
-        qS = self.rho * U**2 / 2 * self.area
-        s = {k: self.static.get(k, 0) for k in STATIC_NAMES}
-        b, c = self.span, self.chord
-        return qS * sp.Matrix([s["CX"], s["CY"], s["CZ"], b * s["Cl"], c * s["Cm"], b * s["Cn"]])
+        return wing_static_force(self.static, self.rho, self.speed(body), self.span, self.chord,
+                            sp.Matrix)
 
     def contributions(self, ctx: Context) -> list[Contribution]:
         """Six damping rows to still air (forces and moments at the wing point) and,
@@ -280,20 +275,17 @@ class Wing(Item):
         alpha0 : number or expr
             Reference angle of attack [rad] (negative: downforce).
         cl_alpha : number or expr, default 2 pi
-            2-D lift slope [1/rad].
+            2-D lift slope [1/rad].  With floats among ``span, chord, alpha0,
+            cl_alpha`` and no symbols the coefficients are computed in floats
+            (:func:`plate_lift`); exact inputs keep ``pi`` exact.
         static_load : bool, default True
             Put the static lift and drag ``q S (CL0, CD0)`` into the preload.
         **options
             ``unsteady``, ``apparent_mass``, ``lift_curve`` as for :class:`Wing`.
         """
+        CLa, CL0, CD0, CDa = plate_lift(span, chord, alpha0, cl_alpha, name)
         span, chord = scalar(span, name, "span"), scalar(chord, name, "chord")
-        alpha0, cla = scalar(alpha0, name, "alpha0"), scalar(cl_alpha, name, "cl_alpha")
         static_load = flag(static_load, name, "static_load")
-        AR = span / chord
-        CLa = cla / (1 + cla / (sp.pi * AR))
-        CL0 = CLa * alpha0
-        CD0 = CL0**2 / (sp.pi * AR)
-        CDa = 2 * CL0 * CLa / (sp.pi * AR)
         if orientation == "horizontal":
             der = {"CXu": -2 * CD0, "CXw": CDa - CL0, "CZu": 2 * CL0, "CZw": -(CLa + CD0)}
             static = {"CX": -CD0, "CZ": CL0}
@@ -347,6 +339,120 @@ class WingSignal:
     wing: Wing
 
 
+def wing_bracket(derivatives: Mapping[str, Any], span: Any, chord: Any,
+            matrix: Callable[[list], Any]) -> Any:
+    """The 6x6 bracket ``A`` of thesis eq. 3.39, written once for SymPy and NumPy.
+
+    Parameters
+    ----------
+    derivatives : mapping
+        Stability derivatives by name (``DERIVATIVE_NAMES``; missing ones are zero)
+        [1/rad].
+    span, chord : number or expr
+        ``b`` and ``c`` [m].
+    matrix : callable
+        Builds a matrix from a list of rows (``sympy.Matrix``, or a NumPy one).
+
+    Returns
+    -------
+    Matrix or ndarray (6, 6)
+        Dimensionless coefficients times lengths [1, m, m^2].
+    """
+    def d(k: str) -> Any:
+        return derivatives.get(k, 0)
+
+    b, c = span, chord
+    return matrix([
+        [d("CXu"), 0, d("CXw"), 0, c / 2 * d("CXq"), 0],
+        [0, d("CYv"), 0, b / 2 * d("CYp"), 0, b / 2 * d("CYr")],
+        [d("CZu"), 0, d("CZw"), 0, c / 2 * d("CZq"), 0],
+        [0, b * d("Clv"), 0, b**2 / 2 * d("Clp"), 0, b**2 / 2 * d("Clr")],
+        [c * d("Cmu"), 0, c * d("Cmw"), 0, c**2 / 2 * d("Cmq"), 0],
+        [0, b * d("Cnv"), 0, b**2 / 2 * d("Cnp"), 0, b**2 / 2 * d("Cnr")]])
+
+
+def wing_static_force(static: Mapping[str, Any], rho: Any, U: Any, span: Any, chord: Any,
+                 matrix: Callable[[list], Any]) -> Any:
+    """The static force ``q S [CX, CY, CZ, b Cl, c Cm, b Cn]`` at the wing point, body axes
+    [N, N m], written once for SymPy and NumPy.
+
+    Parameters
+    ----------
+    static : mapping
+        Static coefficients by name (``STATIC_NAMES``; missing ones are zero).
+    rho, U, span, chord : number or expr
+        Air density [kg/m^3], airspeed [m/s], span and chord [m].
+    matrix : callable
+        Builds a matrix from a list of rows (``sympy.Matrix``, or a NumPy one).
+
+    Returns
+    -------
+    Matrix or ndarray (6, 1)
+    """
+    def s(k: str) -> Any:
+        return static.get(k, 0)
+
+    qS = rho * U**2 / 2 * (span * chord)
+    b, c = span, chord
+    return qS * matrix([[s("CX")], [s("CY")], [s("CZ")], [b * s("Cl")], [c * s("Cm")],
+                        [b * s("Cn")]])
+
+
+def _lift(span: Any, chord: Any, alpha0: Any, cla: Any, pi: Any) -> tuple[Any, Any, Any, Any]:
+    AR = span / chord
+    CLa = cla / (1 + cla / (pi * AR))
+    CL0 = CLa * alpha0
+    return CLa, CL0, CL0**2 / (pi * AR), 2 * CL0 * CLa / (pi * AR)
+
+
+def _is_float(value: Any) -> bool:
+    return isinstance(value, float | np.floating) or bool(getattr(value, "is_Float", False))
+
+
+def plate_lift(span: Any, chord: Any, alpha0: Any, cl_alpha: Any, item: str
+               ) -> tuple[Any, Any, Any, Any]:
+    """A flat plate's lift and drag coefficients, thesis eqs. 3.43-3.46 (``AR = span /
+    chord``)::
+
+        CL_alpha = cl_alpha / (1 + cl_alpha / (pi AR))
+        CL0 = CL_alpha alpha0,  CD0 = CL0^2 / (pi AR),  CD_alpha = 2 CL0 CL_alpha / (pi AR)
+
+    Numbers in, numbers out: with a float among the inputs (Python, NumPy or SymPy) and
+    no symbols they are Python floats (``pi`` a float too: SymPy's exact algebra with
+    ``pi`` costs ~2 ms after a cache clear); otherwise exact SymPy expressions.
+
+    Parameters
+    ----------
+    span, chord : number or expr
+        [m].
+    alpha0 : number or expr
+        Reference angle of attack [rad].
+    cl_alpha : number or expr
+        2-D lift slope [1/rad].
+    item : str
+        The wing's name, for errors.
+
+    Returns
+    -------
+    CL_alpha, CL0, CD0, CD_alpha : float or expr
+        [1/rad], [1], [1], [1/rad].
+
+    Raises
+    ------
+    FieldError
+        For an input that is not a real number or expression.
+    """
+    raw = (span, chord, alpha0, cl_alpha)
+    exact = [scalar(v, item, f) for v, f in zip(raw, ("span", "chord", "alpha0", "cl_alpha"),
+                                                 strict=True)]
+    if any(_is_float(v) for v in raw) and not any(e.free_symbols for e in exact):
+        try:
+            return _lift(float(span), float(chord), float(alpha0), float(cl_alpha), math.pi)
+        except ZeroDivisionError:
+            pass  # a zero chord (or lift slope): exactly, and the Wing says what is wrong
+    return _lift(exact[0], exact[1], exact[2], exact[3], sp.pi)
+
+
 def thesis_a2_derivatives(span: Any, chord: Any, alpha0: Any = -5 * sp.pi / 180,
                           cl_alpha: Any = 2 * sp.pi) -> dict:
     """The wing derivatives exactly as the thesis input file (Appendix A.2) writes them.
@@ -357,11 +463,5 @@ def thesis_a2_derivatives(span: Any, chord: Any, alpha0: Any = -5 * sp.pi / 180,
     consistent z-up axes ``CXw = CD_alpha - CL0``.  Use this set to reproduce
     the thesis numbers (Tables B.3-B.4).
     """
-    span, chord = scalar(span, "wing", "span"), scalar(chord, "wing", "chord")
-    alpha0, cla = scalar(alpha0, "wing", "alpha0"), scalar(cl_alpha, "wing", "cl_alpha")
-    AR = span / chord
-    CLa = cla / (1 + cla / (sp.pi * AR))
-    CL0 = CLa * alpha0
-    CDa = (2 * CL0 * CLa) / (sp.pi * AR)
-    CD0 = CL0**2 / (sp.pi * AR)
+    CLa, CL0, CD0, CDa = plate_lift(span, chord, alpha0, cl_alpha, "wing")
     return {"CXu": -2 * CD0, "CXw": -CDa + CL0, "CZu": 2 * CL0, "CZw": -CLa - CD0}
