@@ -15,6 +15,7 @@ import pytest
 import sympy as sp
 from float_checks import assert_float_equals_exact
 
+import symeom
 from symeom import (
     Body,
     LiftCurve,
@@ -106,7 +107,8 @@ def test_wing_of_another_module_falls_back():
 
 def test_lift_lag_goes_the_items_way(monkeypatch):
     """``unsteady`` is not twinned: the float path asks the item for its contributions
-    (whose lag states it refuses, as before the twin)."""
+    (whose lag states it refuses by name, pointing to the exact path, which derives
+    them)."""
     calls = []
     own = ItemWing.contributions
 
@@ -115,9 +117,11 @@ def test_lift_lag_goes_the_items_way(monkeypatch):
         return own(self, ctx)
 
     monkeypatch.setattr(ItemWing, "contributions", spy)
-    with pytest.raises(ModelError, match="LagStates"):
+    with pytest.raises(ModelError, match=r"w.*lag states .*derive this model with "
+                                         r"symeom.derive"):
         derive_numeric(_sprung_wing(unsteady="jones"))
     assert calls == ["w"]
+    assert symeom.derive(_sprung_wing(unsteady="jones")).M.rows > 0
 
 
 @pytest.mark.parametrize(("change", "match"), [

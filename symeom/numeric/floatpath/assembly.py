@@ -18,7 +18,16 @@ import sympy as sp
 
 from ...errors import ModelError
 from ...items import GROUND
-from ...items.api import Constraint, Context, Elastic, Inertia, Input, Output, StaticLoad
+from ...items.api import (
+    Constraint,
+    Context,
+    Elastic,
+    Inertia,
+    Input,
+    LagStates,
+    Output,
+    StaticLoad,
+)
 from ...symbolic.assembly import Assembly, Placed, carried_velocities
 from .contributions import Fallback, FloatRecord, geometry, twin_records
 
@@ -252,6 +261,10 @@ def float_assembly(system: Any, convention: str) -> FloatAssembly:
                         if isinstance(rec, Output) else "elastic" if isinstance(rec, Elastic)
                         else "constraints" if rec.holonomic else "nonholonomic")
                 placed.append((kind, pl, pl.blocks, pl.nrows, rec.rows.relative))
+            elif isinstance(rec, LagStates):
+                raise ModelError(item.name, "has lag states (an unsteady wing's lift lag), "
+                                            "which the float path does not carry: derive "
+                                            "this model with symeom.derive")
             else:
                 raise ModelError(item.name, f"unknown contribution {type(rec).__name__}")
     # loads that cancel (a wing's trim lift and the weight, each rounded on its own) leave
