@@ -153,16 +153,18 @@ pages.forEach(name => {
   const frame = document.createElement('iframe');
   frame.style.width = '1000px'; frame.style.height = '800px';
   frame.onload = () => {
+    // a frame's load event comes after its images have loaded (or failed), so the check
+    // is synchronous, and the last frame's report lands before this page's own load
+    // event, which waits for every frame: no timing is involved
     const doc = frame.contentDocument;
     const imgs = [...doc.images];
-    Promise.all(imgs.map(i => i.decode().then(() => 1, () => 0))).then(ok => {
-      results[name] = {images: imgs.length, loaded: ok.reduce((a, b) => a + b, 0),
-                       math: doc.getElementsByTagName('math').length,
-                       tex: doc.body.innerText.includes('$$') ||
-                            doc.body.innerText.includes('\\begin{')};
-      if (Object.keys(results).length === pages.length)
-        document.getElementById('probe').textContent = JSON.stringify(results);
-    });
+    results[name] = {images: imgs.length,
+                     loaded: imgs.filter(i => i.complete && i.naturalWidth > 0).length,
+                     math: doc.getElementsByTagName('math').length,
+                     tex: doc.body.innerText.includes('$$') ||
+                          doc.body.innerText.includes('\\begin{')};
+    if (Object.keys(results).length === pages.length)
+      document.getElementById('probe').textContent = JSON.stringify(results);
   };
   frame.src = name;
   document.body.appendChild(frame);
@@ -173,8 +175,9 @@ pages.forEach(name => {
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium not installed (apt-get install chromium)")
 def test_every_gallery_page_renders_with_its_figures(built):
     """Headless Chromium loads every gallery page from disk (no network) in one run: a
-    probe page frames them all and reports, per page, the images that decoded and the
-    MathML elements; every image a page holds must decode, and no TeX may be left."""
+    probe page frames them all and reports, per page, the images that loaded and the
+    MathML elements; every image a page holds must have loaded (complete, with a size), and
+    no TeX may be left."""
     import json
 
     pages = sorted(p.name for p in (built / "gallery").glob("*.html"))
