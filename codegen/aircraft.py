@@ -305,19 +305,29 @@ def _balanced(A: np.ndarray) -> np.ndarray:
     return B
 
 
+def _vanishing_states(B: np.ndarray, rtol: float) -> np.ndarray:
+    """The states whose column or row vanishes (entries at most ``rtol`` of the largest),
+    shape ``(..., n)``, for one matrix or a stack."""
+    dead = np.abs(B) <= rtol * np.abs(B).max(axis=(-2, -1), keepdims=True)
+    return dead.all(axis=-2) | dead.all(axis=-1)
+
+
+def _rounding_nullity(s: np.ndarray, rtol: float) -> np.ndarray:
+    """The dimension of the null space at rounding level from the singular values ``s``
+    (descending, shape ``(..., n)``): those at most ``rtol`` of the largest, or all when
+    the matrix is zero."""
+    return np.where(s[..., 0] == 0.0, s.shape[-1], (s <= rtol * s[..., :1]).sum(axis=-1))
+
+
 def _plain_roots(B: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
     """For a stack of balanced matrices ``(k, n, n)``: True where :func:`_deflation`
-    would deflate nothing (no state whose row or column vanishes, no null space at
-    rounding level), decided for the whole stack at once."""
-    big = np.abs(B).max(axis=(-2, -1))
-    dead = np.abs(B) <= (rtol * big)[:, None, None]
-    ignorable = (dead.all(axis=-2) | dead.all(axis=-1)).any(axis=-1)
-    s = np.linalg.svd(B, compute_uv=False)
-    null = (s[:, 0] == 0.0) | (s[:, -1] <= rtol * s[:, 0])
+    would deflate nothing (the same two tests, for the whole stack at once)."""
+    ignorable = _vanishing_states(B, rtol).any(axis=-1)
+    null = _rounding_nullity(np.linalg.svd(B, compute_uv=False), rtol) > 0
     return ~(ignorable | null)
 
 
-def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
+def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps, balance: bool = True
                ) -> tuple[np.ndarray, int]:
     """``(B, z)``: the number ``z`` of structural zero roots of one real square matrix and
     a matrix ``B`` (size ``n - z``) whose eigenvalues are the other roots.
@@ -335,13 +345,12 @@ def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
     by restricting the matrix to its orthogonal complement (Kublanovskaya); the
     threshold ``rtol`` (16 ulps, not scaled with the size) stays far below the smallest
     singular value of a stiff model's soft mode (a long beam's first bending mode: 1e-13
-    of the largest).  ``A`` is balanced first (exact powers of two)."""
-    B = _balanced(A)
+    of the largest).  ``A`` is balanced first (exact powers of two; ``balance=False``:
+    ``A`` is balanced already)."""
+    B = _balanced(A) if balance else np.array(A, dtype=float)
     zeros = 0
     while B.shape[0]:
-        tiny = rtol * np.abs(B).max() if B.size else 0.0
-        dead = np.abs(B) <= tiny
-        ignorable = np.flatnonzero(dead.all(axis=0) | dead.all(axis=1))
+        ignorable = np.flatnonzero(_vanishing_states(B, rtol))
         if ignorable.size == 0:
             break
         keep = np.setdiff1d(np.arange(B.shape[0]), ignorable)
@@ -350,7 +359,7 @@ def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
     while B.shape[0]:  # a null space at rounding level that is not along the states
         s, vh = np.linalg.svd(B)[1:]
         n = B.shape[0]
-        k = n if s[0] == 0.0 else int(np.sum(s <= rtol * s[0]))
+        k = int(_rounding_nullity(s, rtol))
         if k == 0:
             break
         W = vh[: n - k].T  # B restricted to the complement of its null space
@@ -359,10 +368,11 @@ def _deflation(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps
     return B, zeros
 
 
-def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps) -> np.ndarray:
+def _deflated_one(A: np.ndarray, rtol: float = 16 * np.finfo(float).eps,
+                  balance: bool = True) -> np.ndarray:
     """Eigenvalues of one real square matrix, its structural zero roots exact zeros
     (:func:`_deflation` decides which) after the others."""
-    B, zeros = _deflation(A, rtol)
+    B, zeros = _deflation(A, rtol, balance)
     rest = np.linalg.eigvals(B) if B.shape[0] else np.zeros(0)
     return np.concatenate([rest.astype(complex), np.zeros(zeros, dtype=complex)])
 
@@ -391,7 +401,7 @@ def _eigvals_deflated(A: np.ndarray, candidate: float = 1e-4) -> np.ndarray:
     if plain.any():
         wk[plain] = np.linalg.eigvals(B[plain])
     for j in np.flatnonzero(~plain):
-        wk[j] = _deflated_one(B[j])
+        wk[j] = _deflated_one(B[j], balance=False)
     w[near] = wk
     return w
 

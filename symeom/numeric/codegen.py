@@ -62,7 +62,15 @@ from ._evaluation import (
 )
 from ._kernel_source import emit_kernel
 from ._point import _point_default, _point_layout, _PointLayout, _PointPath, _positive_definite
-from .eigen import _balanced, _deflated_one, _deflation, _eigvals_deflated, _plain_roots
+from .eigen import (
+    _balanced,
+    _deflated_one,
+    _deflation,
+    _eigvals_deflated,
+    _plain_roots,
+    _rounding_nullity,
+    _vanishing_states,
+)
 from .runtime import (
     MATRIX_NAMES,
     Matrices,
@@ -91,6 +99,8 @@ _RUNTIME = (
     _positive_definite,
     _sort_eigenvalues,
     _balanced,
+    _vanishing_states,
+    _rounding_nullity,
     _plain_roots,
     _deflation,
     _deflated_one,
