@@ -218,8 +218,8 @@ class Wing(Item):
         """Static force and moment at the wing point, body axes [N, N m], or None."""
         if not self.static:
             return None
-        return wing_static_force(self.static, self.rho, self.speed(body), self.span, self.chord,
-                            sp.Matrix)
+        return wing_static_force(self.static, self.rho, self.speed(body), self.span,
+                                 self.chord, sp.Matrix)
 
     def contributions(self, ctx: Context) -> list[Contribution]:
         """Six damping rows to still air (forces and moments at the wing point) and,
@@ -340,7 +340,7 @@ class WingSignal:
 
 
 def wing_bracket(derivatives: Mapping[str, Any], span: Any, chord: Any,
-            matrix: Callable[[list], Any]) -> Any:
+                 matrix: Callable[[list], Any]) -> Any:
     """The 6x6 bracket ``A`` of thesis eq. 3.39, written once for SymPy and NumPy.
 
     Parameters
@@ -372,7 +372,7 @@ def wing_bracket(derivatives: Mapping[str, Any], span: Any, chord: Any,
 
 
 def wing_static_force(static: Mapping[str, Any], rho: Any, U: Any, span: Any, chord: Any,
-                 matrix: Callable[[list], Any]) -> Any:
+                      matrix: Callable[[list], Any]) -> Any:
     """The static force ``q S [CX, CY, CZ, b Cl, c Cm, b Cn]`` at the wing point, body axes
     [N, N m], written once for SymPy and NumPy.
 
