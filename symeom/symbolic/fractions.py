@@ -36,6 +36,7 @@ from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx, fmpz
 from flint.utils.flint_exceptions import DomainError
 from sympy.core.sorting import default_sort_key
 
+from .memo import remember
 from .poly_expr import ExprBuilder, to_sympy
 
 __all__ = ["FactoredField", "Frac", "Unsupported", "generators", "is_reduced"]
@@ -100,11 +101,7 @@ def _atoms_of(e: sp.Expr) -> tuple[frozenset, frozenset, frozenset]:
             bound = True
     if bound:  # an integral or a lambda (never in the derivation): the symbols the slow way
         symbols = set(e.free_symbols)
-    hit = (frozenset(pows), frozenset(funcs), frozenset(symbols))
-    if len(_ATOMS) > 50_000:
-        _ATOMS.clear()
-    _ATOMS[e] = hit
-    return hit
+    return remember(_ATOMS, e, (frozenset(pows), frozenset(funcs), frozenset(symbols)))
 
 
 #: expression -> (non-integer powers, functions and constants, free symbols)
@@ -293,10 +290,8 @@ class FactoredField:
         if hit is None:
             coeff, found = self.factor(x.num)
             if not self.roots:
-                if len(_FACTORED) > 20_000:
-                    _FACTORED.clear()
-                _FACTORED[base] = [(self._as_expr(self.factors[i]), k)
-                                   for i, k in found.items()]
+                remember(_FACTORED, base, [(self._as_expr(self.factors[i]), k)
+                                           for i, k in found.items()], limit=20_000)
             return Frac(self, self.ring.constant(1 / coeff), found)
         den: dict[int, int] = {}
         lc = fmpq(1)  # the leading coefficient of a product is the product of theirs
@@ -428,9 +423,7 @@ class FactoredField:
             return sp.S.Zero if num.is_zero() else \
                 to_sympy(num.leading_coefficient() / den.leading_coefficient())
         out = self._as_expr(num) if den == self.one else self._as_expr(num) / self._as_expr(den)
-        if len(_REDUCED) > 100_000:
-            _REDUCED.clear()
-        _REDUCED[out] = True
+        remember(_REDUCED, out, True, limit=100_000)
         return out
 
 

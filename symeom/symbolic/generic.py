@@ -24,6 +24,8 @@ import numpy as np
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
+from .memo import remember
+
 __all__ = ["GenericMatrix", "generic_point", "generic_zero"]
 
 RTOL = 1e-10
@@ -41,9 +43,7 @@ def generic_point(symbols: Iterable[sp.Symbol], seed: int = 20190101) -> dict:
         if value is None:
             rng = random.Random(f"{seed}:{s.name}")
             value = sp.Rational(rng.randint(7_000_001, 13_000_000), 10_000_019)
-            if len(_SYMBOL_VALUES) > 50_000:
-                _SYMBOL_VALUES.clear()
-            value = _SYMBOL_VALUES[(s, seed)] = -value if s.is_negative else value
+            value = remember(_SYMBOL_VALUES, (s, seed), -value if s.is_negative else value)
         out[s] = value
     return out
 
@@ -59,10 +59,7 @@ def _generic_value(e: sp.Expr) -> sp.Expr:
     v = _VALUES.get(e)
     if v is None:
         symbols = e.free_symbols
-        v = e.xreplace(generic_point(symbols)) if symbols else e
-        if len(_VALUES) > 50_000:
-            _VALUES.clear()
-        _VALUES[e] = v
+        v = remember(_VALUES, e, e.xreplace(generic_point(symbols)) if symbols else e)
     return v
 
 
@@ -77,9 +74,7 @@ def _floats_of(vals: list) -> list[float]:
             continue
         x = _FLOATS.get(v)
         if x is None:
-            if len(_FLOATS) > 50_000:
-                _FLOATS.clear()
-            x = _FLOATS[v] = complex(sp.N(v, 30)).real
+            x = remember(_FLOATS, v, complex(sp.N(v, 30)).real)
         out.append(x)
     return out
 
